@@ -1,0 +1,73 @@
+/**
+ * The one list of the lesson's slides. It feeds the build's page entries (vite.config.ts), the
+ * table of contents on the title page, the previous/next navigation and the end-to-end page list.
+ *
+ * Adding a slide: create `src/slides/<slug>/main.ts` (the demo's entry) and add a row here. The
+ * slugs and titles come from `CURRICULUM.md`; the order of rows is the order of the lesson.
+ */
+
+/** A string in both of the site's languages. */
+export interface Bilingual {
+  readonly pt: string;
+  readonly en: string;
+}
+
+/** The three parts the lecture is divided into. */
+export type PartId = 'matrices-and-euler' | 'quaternions' | 'interpolation';
+
+export interface Part {
+  readonly id: PartId;
+  readonly title: Bilingual;
+  readonly summary: Bilingual;
+}
+
+export interface Slide {
+  /** Folder name under `src/slides/` and the page's path: `slides/<slug>/`. */
+  readonly slug: string;
+  readonly part: PartId;
+  readonly title: Bilingual;
+}
+
+export const parts: readonly Part[] = [
+  {
+    id: 'matrices-and-euler',
+    title: {
+      pt: 'Parte I — Matrizes de rotação e ângulos de Euler',
+      en: 'Part I — Rotation matrices and Euler angles',
+    },
+    summary: {
+      pt: 'O que torna uma matriz uma rotação, por que a ordem das rotações importa, as 24 convenções de ângulos de Euler e o travamento do cardã (gimbal lock).',
+      en: 'What makes a matrix a rotation, why the order of rotations matters, the 24 Euler-angle conventions and gimbal lock.',
+    },
+  },
+  {
+    id: 'quaternions',
+    title: {
+      pt: 'Parte II — Números complexos e quatérnios',
+      en: 'Part II — Complex numbers and quaternions',
+    },
+    summary: {
+      pt: 'Multiplicar por um número complexo gira o plano; os quatérnios de Hamilton fazem o mesmo no espaço. Produto, inversa, rotação de pontos e o arcball.',
+      en: 'Multiplying by a complex number turns the plane; Hamilton’s quaternions do the same in space. Product, inverse, rotating points and the arcball.',
+    },
+  },
+  {
+    id: 'interpolation',
+    title: {
+      pt: 'Parte III — A hiperesfera e a interpolação',
+      en: 'Part III — The hypersphere and interpolation',
+    },
+    summary: {
+      pt: 'Quatérnios unitários vivem na hiperesfera S³: q e −q são a mesma orientação. Lerp, slerp e splines que passam por várias orientações sem trancos.',
+      en: 'Unit quaternions live on the hypersphere S³, where q and −q are the same orientation. Lerp, slerp and splines that pass through several orientations smoothly.',
+    },
+  },
+];
+
+/** The slides built so far, in lesson order. */
+export const slides: readonly Slide[] = [];
+
+/** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */
+export function slidePath(slug: string): string {
+  return `slides/${slug}/`;
+}

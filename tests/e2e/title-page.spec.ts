@@ -1,0 +1,56 @@
+import { expect, test } from '@playwright/test';
+import { parts, slides } from '../../src/slides/manifest';
+import { watchConsole } from './console';
+
+test.describe('title page', () => {
+  test('renders the lesson in pt-BR with no console error or warning', async ({ page }) => {
+    const problems = watchConsole(page);
+    await page.goto('./');
+    await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
+    await expect(page.getByRole('heading', { level: 1 })).toHaveText('Rotações e quatérnios');
+    await expect(page.locator('.toc-part')).toHaveCount(parts.length);
+    for (const part of parts) {
+      await expect(page.getByRole('heading', { name: part.title.pt })).toBeVisible();
+    }
+    await expect(page.locator('.toc-slides a')).toHaveCount(slides.length);
+    await expect(page.locator('.credits')).toContainText('Marcel P. Jackowski');
+    // The stylesheet really applied (a broken asset path would leave the browser's defaults).
+    const cardBorder = await page
+      .locator('.toc-part')
+      .first()
+      .evaluate((el) => getComputedStyle(el).borderTopStyle);
+    expect(cardBorder).toBe('solid');
+    expect(problems).toEqual([]);
+  });
+
+  test('every link resolves', async ({ page, request }) => {
+    await page.goto('./');
+    const hrefs = await page
+      .locator('a[href]')
+      .evaluateAll((links) => links.map((a) => (a as HTMLAnchorElement).href));
+    for (const href of hrefs) {
+      const url = new URL(href);
+      if (url.origin !== new URL(page.url()).origin) {
+        expect(url.protocol, href).toBe('https:');
+        continue;
+      }
+      const response = await request.get(href);
+      expect(response.status(), href).toBe(200);
+      if (url.hash) {
+        await page.goto(href);
+        await expect(page.locator(`[id="${decodeURIComponent(url.hash.slice(1))}"]`)).toHaveCount(
+          1,
+        );
+      }
+    }
+  });
+
+  test('is readable on a phone', async ({ page }) => {
+    await page.setViewportSize({ width: 360, height: 740 });
+    await page.goto('./');
+    const overflow = await page.evaluate(
+      () => document.documentElement.scrollWidth - document.documentElement.clientWidth,
+    );
+    expect(overflow).toBeLessThanOrEqual(0);
+  });
+});
