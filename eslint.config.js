@@ -15,6 +15,11 @@ export default tseslint.config(
     },
   },
   {
+    // Tests index fixed-size arrays they just built; `!` there says what the types cannot.
+    files: ['tests/**/*.ts'],
+    rules: { '@typescript-eslint/no-non-null-assertion': 'off' },
+  },
+  {
     // The rotation math must not reach the page or WebGL: no DOM globals there.
     files: ['src/math/**/*.ts'],
     languageOptions: { globals: { ...globals.es2022 } },

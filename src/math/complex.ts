@@ -1,0 +1,60 @@
+/**
+ * Complex numbers as 2-vectors [re, im]: the lecture's road to quaternions. Multiplying by e^{iφ}
+ * keeps the length and turns by φ.
+ */
+import type { ReadonlyVec2, vec2 } from 'gl-matrix';
+
+/** z + w. */
+export function complexAdd(out: vec2, z: ReadonlyVec2, w: ReadonlyVec2): vec2 {
+  out[0] = z[0] + w[0];
+  out[1] = z[1] + w[1];
+  return out;
+}
+
+/** (a + bi)(c + di) = (ac − bd) + (ad + bc)i (lecture, "Números complexos"). */
+export function complexMultiply(out: vec2, z: ReadonlyVec2, w: ReadonlyVec2): vec2 {
+  const a = z[0],
+    b = z[1],
+    c = w[0],
+    d = w[1];
+  out[0] = a * c - b * d;
+  out[1] = a * d + b * c;
+  return out;
+}
+
+/** |a + bi| = √(a² + b²). */
+export function complexAbs(z: ReadonlyVec2): number {
+  return Math.hypot(z[0], z[1]);
+}
+
+/** The argument (angle) of z in (−π, π]; 0 for z = 0. */
+export function complexArg(z: ReadonlyVec2): number {
+  return Math.atan2(z[1], z[0]);
+}
+
+/** r e^{iφ} = r cos φ + i r sin φ (Euler's formula). */
+export function complexFromPolar(out: vec2, r: number, angleInRadians: number): vec2 {
+  out[0] = r * Math.cos(angleInRadians);
+  out[1] = r * Math.sin(angleInRadians);
+  return out;
+}
+
+/** The polar form of z as [r, φ]: length and argument. */
+export function complexToPolar(out: vec2, z: ReadonlyVec2): vec2 {
+  const r = complexAbs(z);
+  const angle = complexArg(z);
+  out[0] = r;
+  out[1] = angle;
+  return out;
+}
+
+/** e^{iφ} z: z turned by φ about the origin, its length unchanged. */
+export function complexRotate(out: vec2, z: ReadonlyVec2, angleInRadians: number): vec2 {
+  const c = Math.cos(angleInRadians),
+    s = Math.sin(angleInRadians);
+  const a = z[0],
+    b = z[1];
+  out[0] = c * a - s * b;
+  out[1] = s * a + c * b;
+  return out;
+}
