@@ -57,8 +57,9 @@ export function nlerp(
  *   slerp(a, b, t) = sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b,  cos Ω = a·b,
  * along the great arc of S³ at constant angular speed. Expects unit keys. Ω comes from
  * 2·atan2(|a − b|, |a + b|) near 0 and π, where acos(a·b) loses its digits; very close keys use
- * nlerp (the same to rounding); exactly opposite keys on the direct path (Ω = π, every great circle
- * joins them) turn through a fixed perpendicular quaternion, so the result is always unit, never NaN.
+ * nlerp (the same to rounding); nearly opposite keys walk from a along the perpendicular direction of
+ * their plane, and exactly opposite ones (Ω = π, every great circle joins them) through a fixed
+ * perpendicular quaternion, so the result is always unit, never NaN.
  */
 export function slerp(
   out: quat,
@@ -106,15 +107,34 @@ export function slerp(
   if (omega < 1e-6) {
     wa = 1 - t;
     wb = t;
-  } else if (Math.PI - omega < 1e-6) {
-    // a and b are opposite: go from a through p = a·(−k), a unit quaternion ⟂ a, on to −a = b.
-    const angle = Math.PI * t;
-    const c = Math.cos(angle),
-      s = Math.sin(angle);
-    out[0] = c * ax - s * ay;
-    out[1] = c * ay + s * ax;
-    out[2] = c * az - s * aw;
-    out[3] = c * aw + s * az;
+  } else if (Math.PI - omega < 1e-3) {
+    // Nearly opposite keys: the weights above would be huge and cancel. Walk instead from a along
+    // the unit p ⟂ a in the plane of a and b: out = cos(tΩ) a + sin(tΩ) p. Gram–Schmidt twice keeps
+    // p exactly perpendicular to a however small b + a is. When b = −a exactly every great circle
+    // joins them, and p = a·(−k) is taken.
+    let px = bx - cosine * ax,
+      py = by - cosine * ay,
+      pz = bz - cosine * az,
+      pw = bw - cosine * aw;
+    const along = px * ax + py * ay + pz * az + pw * aw;
+    px -= along * ax;
+    py -= along * ay;
+    pz -= along * az;
+    pw -= along * aw;
+    let length = Math.hypot(px, py, pz, pw);
+    if (!(length > 1e-150)) {
+      px = -ay;
+      py = ax;
+      pz = -aw;
+      pw = az;
+      length = Math.hypot(px, py, pz, pw);
+    }
+    const c = Math.cos(t * omega),
+      s = Math.sin(t * omega) / length;
+    out[0] = c * ax + s * px;
+    out[1] = c * ay + s * py;
+    out[2] = c * az + s * pz;
+    out[3] = c * aw + s * pw;
     return normalizeQuat(out, out);
   } else {
     const sine = Math.sin(omega);

@@ -7,27 +7,10 @@
  * comment says it must be unit.
  */
 import type { mat3, quat, ReadonlyMat3, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
+import { direction } from './internal';
 
 const scratchA: quat = new Float64Array(4);
 const scratchB: quat = new Float64Array(4);
-
-/**
- * Writes the unit vector along (x, y, z) to out[0..2] and returns the vector's length (0, leaving
- * out alone, for the zero vector). Dividing by the largest component first keeps even subnormal
- * components exact, where x / hypot(x, y, z) would not be.
- */
-function direction(out: vec3 | quat, x: number, y: number, z: number): number {
-  const largest = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (!(largest > 0)) return 0;
-  const sx = x / largest,
-    sy = y / largest,
-    sz = z / largest;
-  const scaledLength = Math.hypot(sx, sy, sz);
-  out[0] = sx / scaledLength;
-  out[1] = sy / scaledLength;
-  out[2] = sz / scaledLength;
-  return largest * scaledLength;
-}
 
 /** Sets out to the identity rotation (0, 0, 0, 1). */
 export function identityQuat(out: quat): quat {

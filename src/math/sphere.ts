@@ -4,50 +4,56 @@
  * projection, with its 4D angles (lecture, "Produto interno" and "Hiperesferas").
  */
 import type { quat, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
+import { direction } from './internal';
 import { identityQuat, normalizeQuat } from './quat';
+
+const unitFrom: vec3 = new Float64Array(3);
+const unitTo: vec3 = new Float64Array(3);
+const axis: vec3 = new Float64Array(3);
 
 /**
  * The shortest rotation taking the direction of p to the direction of pPrime: about the great
- * circle's normal p × p′ by the angle between them. Built as normalize(⟨|p||p′| + p·p′, p × p′⟩),
- * the half-way quaternion, exact for small angles. Opposite directions (every great circle joins
- * them) turn by π about an axis perpendicular to p; a zero vector gives the identity.
+ * circle's normal p × p′ by the angle between them, θ = atan2(|p × p′|, p·p′). The axis is made
+ * exactly perpendicular to p, so even nearly opposite points (where the great circle is barely
+ * defined) land on p′. Exactly opposite points (every great circle joins them) turn by π about an
+ * axis perpendicular to p; a zero vector gives the identity.
  */
 export function greatCircleRotation(out: quat, p: ReadonlyVec3, pPrime: ReadonlyVec3): quat {
-  const px = p[0],
-    py = p[1],
-    pz = p[2];
-  const qx = pPrime[0],
-    qy = pPrime[1],
-    qz = pPrime[2];
-  const lengths = Math.hypot(px, py, pz) * Math.hypot(qx, qy, qz);
-  if (!(lengths > 0) || !Number.isFinite(lengths)) return identityQuat(out);
-  const w = lengths + (px * qx + py * qy + pz * qz);
-  if (w <= 1e-12 * lengths) {
-    // Opposite: take the axis perpendicular to p through the coordinate axis least aligned with it.
-    const ax = Math.abs(px),
-      ay = Math.abs(py),
-      az = Math.abs(pz);
-    if (ax <= ay && ax <= az) {
-      out[0] = 0;
-      out[1] = -pz;
-      out[2] = py;
-    } else if (ay <= az) {
-      out[0] = pz;
-      out[1] = 0;
-      out[2] = -px;
-    } else {
-      out[0] = -py;
-      out[1] = px;
-      out[2] = 0;
-    }
-    out[3] = 0;
-    return normalizeQuat(out, out);
+  if (direction(unitFrom, p[0], p[1], p[2]) === 0) return identityQuat(out);
+  if (direction(unitTo, pPrime[0], pPrime[1], pPrime[2]) === 0) return identityQuat(out);
+  const ax = unitFrom[0],
+    ay = unitFrom[1],
+    az = unitFrom[2];
+  const bx = unitTo[0],
+    by = unitTo[1],
+    bz = unitTo[2];
+  const cosine = ax * bx + ay * by + az * bz;
+  let cx = ay * bz - az * by,
+    cy = az * bx - ax * bz,
+    cz = ax * by - ay * bx;
+  const sine = Math.hypot(cx, cy, cz);
+  // Remove the rounding that tilts the axis toward p (it matters when p × p′ is tiny).
+  const along = cx * ax + cy * ay + cz * az;
+  cx -= along * ax;
+  cy -= along * ay;
+  cz -= along * az;
+  if (direction(axis, cx, cy, cz) === 0) {
+    if (cosine > 0) return identityQuat(out);
+    // Opposite: an axis perpendicular to p, through the coordinate axis least aligned with it.
+    const absX = Math.abs(ax),
+      absY = Math.abs(ay),
+      absZ = Math.abs(az);
+    if (absX <= absY && absX <= absZ) direction(axis, 0, -az, ay);
+    else if (absY <= absZ) direction(axis, az, 0, -ax);
+    else direction(axis, -ay, ax, 0);
   }
-  out[0] = py * qz - pz * qy;
-  out[1] = pz * qx - px * qz;
-  out[2] = px * qy - py * qx;
-  out[3] = w;
-  return normalizeQuat(out, out);
+  const half = Math.atan2(sine, cosine) / 2;
+  const s = Math.sin(half);
+  out[0] = s * axis[0];
+  out[1] = s * axis[1];
+  out[2] = s * axis[2];
+  out[3] = Math.cos(half);
+  return out;
 }
 
 /** How far out a point projects when it is the centre of projection, −1, itself (≈ infinity). */
@@ -63,25 +69,28 @@ export const STEREOGRAPHIC_INFINITY = 1e12;
 export function stereographicProjection(out: vec3, q: ReadonlyQuat): vec3 {
   const x = q[0],
     y = q[1],
-    z = q[2];
-  const denominator = 1 + q[3];
-  if (denominator > 1 / STEREOGRAPHIC_INFINITY) {
-    out[0] = x / denominator;
-    out[1] = y / denominator;
-    out[2] = z / denominator;
+    z = q[2],
+    w = q[3];
+  if (w >= 0) {
+    out[0] = x / (1 + w);
+    out[1] = y / (1 + w);
+    out[2] = z / (1 + w);
     return out;
   }
-  const length = Math.hypot(x, y, z);
-  if (length > 0) {
-    const s = STEREOGRAPHIC_INFINITY / length;
-    out[0] = s * x;
-    out[1] = s * y;
-    out[2] = s * z;
-  } else {
-    out[0] = STEREOGRAPHIC_INFINITY;
+  // Near −1, 1 + w cancels; for unit q it equals |v|² / (1 − w), which does not.
+  const vectorLength = direction(out, x, y, z);
+  if (vectorLength === 0) {
+    out[0] = 1;
     out[1] = 0;
     out[2] = 0;
   }
+  const distance =
+    vectorLength > 0
+      ? Math.min((1 - w) / vectorLength, STEREOGRAPHIC_INFINITY)
+      : STEREOGRAPHIC_INFINITY;
+  out[0] *= distance;
+  out[1] *= distance;
+  out[2] *= distance;
   return out;
 }
 

@@ -1,0 +1,64 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  complexAbs,
+  complexAdd,
+  complexArg,
+  complexFromPolar,
+  complexMultiply,
+  complexRotate,
+  complexToPolar,
+  wrapAngle,
+} from '../../../src/math';
+import { angle, expectClose, finite, RUNS } from './helpers';
+
+const c2 = () => new Float64Array(2);
+const complexArb = () => fc.tuple(finite(10), finite(10)).map((z) => Float64Array.from(z));
+
+describe('complex numbers', () => {
+  it('add and multiply as the lecture writes: (a + bi)(c + di) = (ac − bd) + (ad + bc)i', () => {
+    expectClose(complexAdd(c2(), [1, 2], [3, -5]), [4, -3]);
+    expectClose(complexMultiply(c2(), [1, 2], [3, 4]), [-5, 10]);
+    expectClose(complexMultiply(c2(), [0, 1], [0, 1]), [-1, 0]); // i² = −1
+    expect(complexAbs([3, 4])).toBe(5);
+  });
+
+  it('multiply lengths and add angles', () => {
+    fc.assert(
+      fc.property(complexArb(), complexArb(), (z, w) => {
+        const product = complexMultiply(c2(), z, w);
+        expect(complexAbs(product)).toBeCloseTo(complexAbs(z) * complexAbs(w), 9);
+        if (complexAbs(z) > 1e-3 && complexAbs(w) > 1e-3) {
+          const expected = wrapAngle(complexArg(z) + complexArg(w));
+          expect(Math.cos(complexArg(product) - expected)).toBeCloseTo(1, 9);
+        }
+      }),
+      RUNS,
+    );
+  });
+
+  it('e^{iφ} lies on the unit circle and polar form round-trips', () => {
+    fc.assert(
+      fc.property(angle(), fc.double({ min: 0.01, max: 100, noNaN: true }), (phi, r) => {
+        const unit = complexFromPolar(c2(), 1, phi);
+        expect(complexAbs(unit)).toBeCloseTo(1, 15);
+        const polar = complexToPolar(c2(), complexFromPolar(c2(), r, phi));
+        expect(polar[0]).toBeCloseTo(r, 12);
+        expect(Math.cos(polar[1]! - phi)).toBeCloseTo(1, 12);
+      }),
+      RUNS,
+    );
+  });
+
+  it('multiplying by e^{iφ} rotates by φ and keeps the length', () => {
+    fc.assert(
+      fc.property(complexArb(), angle(), (z, phi) => {
+        const rotated = complexRotate(c2(), z, phi);
+        expectClose(rotated, complexMultiply(c2(), complexFromPolar(c2(), 1, phi), z), 1e-12);
+        expect(complexAbs(rotated)).toBeCloseTo(complexAbs(z), 10);
+      }),
+      RUNS,
+    );
+    expectClose(complexRotate(c2(), [1, 0], Math.PI / 2), [0, 1], 1e-15);
+  });
+});
