@@ -1,5 +1,5 @@
 import { defineConfig } from 'vite';
-import { slidePages } from './build/slide-pages';
+import { slidePages } from './build/slide-pages.ts';
 
 const root = import.meta.dirname;
 

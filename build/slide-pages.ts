@@ -8,7 +8,7 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
-import { parts, slidePath, slides, type Slide } from '../src/slides/manifest';
+import { parts, slidePath, slides, type Slide } from '../src/slides/manifest.ts';
 
 const TEMPLATE = resolve(import.meta.dirname, 'slide.html');
 const TOC_MARKER = '<!-- table-of-contents -->';
