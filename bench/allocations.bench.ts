@@ -25,8 +25,9 @@ import { writeFileSync, mkdirSync } from 'node:fs';
 import { PerformanceObserver } from 'node:perf_hooks';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
+import { quat as glQuat } from 'gl-matrix';
 import { bench } from 'vitest';
-import * as M from '../src/math';
+import M from './bundle';
 import { makePools, MASK } from './pool';
 
 const { quatsA, quatsB, vecs, mats, angles, ts } = makePools(0xa110c);
@@ -123,6 +124,14 @@ const loops: [string, Loop][] = [
     (n) => {
       let acc = 0;
       for (let i = 0; i < n; i++) acc += slerp(outQuat, qa(i), qb(i), t(i))[0] as number;
+      return acc;
+    },
+  ],
+  [
+    '(control) gl-matrix quat.slerp',
+    (n) => {
+      let acc = 0;
+      for (let i = 0; i < n; i++) acc += glQuat.slerp(outQuat, qa(i), qb(i), t(i))[0] as number;
       return acc;
     },
   ],

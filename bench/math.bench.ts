@@ -13,15 +13,7 @@
 import { mat3, quat, vec3 } from 'gl-matrix';
 import type { ReadonlyMat3, ReadonlyQuat, ReadonlyVec3 } from 'gl-matrix';
 import { bench, describe } from 'vitest';
-import {
-  axisAngleFromQuat,
-  hamilton,
-  mat3FromQuat,
-  quatFromAxisAngle,
-  quatFromMat3,
-  rotateVec3,
-  slerp,
-} from '../src/math';
+import math from './bundle';
 import { makePools, POOL_SIZE } from './pool';
 
 // Both libraries get the same Float64Array inputs and outputs. (gl-matrix's create() would give
@@ -31,13 +23,13 @@ import { makePools, POOL_SIZE } from './pool';
 // on the module runner's namespace object (twice over through src/math/index.ts's `export *`), and
 // calling `hamilton(...)` in the loop would pay that lookup on every call: about 20 ns, five times
 // the product itself. A bundled app calls the function directly, which is what this measures.
-const ourHamilton = hamilton,
-  ourSlerp = slerp,
-  ourRotateVec3 = rotateVec3,
-  ourQuatFromMat3 = quatFromMat3,
-  ourMat3FromQuat = mat3FromQuat,
-  ourQuatFromAxisAngle = quatFromAxisAngle,
-  ourAxisAngleFromQuat = axisAngleFromQuat;
+const ourHamilton = math.hamilton,
+  ourSlerp = math.slerp,
+  ourRotateVec3 = math.rotateVec3,
+  ourQuatFromMat3 = math.quatFromMat3,
+  ourMat3FromQuat = math.mat3FromQuat,
+  ourQuatFromAxisAngle = math.quatFromAxisAngle,
+  ourAxisAngleFromQuat = math.axisAngleFromQuat;
 const glMultiply = quat.multiply,
   glSlerp = quat.slerp,
   glTransformQuat = vec3.transformQuat,

@@ -4,6 +4,7 @@
  * turns the object by q = p1 p0*, twice the arc, about p0 × p1.
  */
 import type { quat, ReadonlyVec3, vec3 } from 'gl-matrix';
+import { length2, length3 } from './internal';
 import { normalizeQuat } from './quat';
 
 /**
@@ -59,7 +60,7 @@ export function constrainToAxis(out: vec3, p: ReadonlyVec3, axis: ReadonlyVec3):
   const x = p[0] - along * ux,
     y = p[1] - along * uy,
     z = p[2] - along * uz;
-  const length = Math.hypot(x, y, z);
+  const length = length3(x, y, z);
   if (length > 1e-12) {
     const s = (z < 0 ? -1 : 1) / length;
     out[0] = x * s;
@@ -73,7 +74,7 @@ export function constrainToAxis(out: vec3, p: ReadonlyVec3, axis: ReadonlyVec3):
     out[2] = 0;
     return out;
   }
-  const planar = Math.hypot(ux, uy);
+  const planar = length2(ux, uy);
   out[0] = -uy / planar;
   out[1] = ux / planar;
   out[2] = 0;

@@ -3,6 +3,7 @@
  * keeps the length and turns by φ.
  */
 import type { ReadonlyVec2, vec2 } from 'gl-matrix';
+import { length2 } from './internal';
 
 /** z + w. */
 export function complexAdd(out: vec2, z: ReadonlyVec2, w: ReadonlyVec2): vec2 {
@@ -24,7 +25,7 @@ export function complexMultiply(out: vec2, z: ReadonlyVec2, w: ReadonlyVec2): ve
 
 /** |a + bi| = √(a² + b²). */
 export function complexAbs(z: ReadonlyVec2): number {
-  return Math.hypot(z[0], z[1]);
+  return length2(z[0], z[1]);
 }
 
 /** The argument (angle) of z in (−π, π]; 0 for z = 0. */

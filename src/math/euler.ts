@@ -9,6 +9,7 @@
  * so intrinsic 'XYZ' (a, b, c) is extrinsic 'zyx' (c, b, a).
  */
 import type { mat3, quat, ReadonlyMat3, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
+import { length2 } from './internal';
 import { hamilton, identityQuat, mat3FromQuat, quatFromMat3 } from './quat';
 
 /** The 6 Tait–Bryan and 6 proper Euler axis orders of the lecture (erratum 1: ZYX, not "ZYG"). */
@@ -49,11 +50,36 @@ export type EulerSequence = (typeof EULER_SEQUENCES)[number];
 /** One of the three coordinate axes, as an index: 0 = x, 1 = y, 2 = z. */
 export type AxisIndex = 0 | 1 | 2;
 
-const VALID = new Set<string>(EULER_SEQUENCES);
+interface SequenceInfo {
+  readonly axes: readonly [AxisIndex, AxisIndex, AxisIndex];
+  readonly intrinsic: boolean;
+  readonly proper: boolean;
+}
+
+/** What each convention means, worked out once (the conversions then allocate nothing). */
+const INFO = new Map<string, SequenceInfo>(
+  EULER_SEQUENCES.map((seq) => {
+    const lower = seq.toLowerCase();
+    const axis = (i: number) => (lower.charCodeAt(i) - 120) as AxisIndex; // 'x' = 120
+    return [
+      seq,
+      { axes: [axis(0), axis(1), axis(2)], intrinsic: seq !== lower, proper: seq[0] === seq[2] },
+    ];
+  }),
+);
+
+function info(seq: string): SequenceInfo {
+  const found = INFO.get(seq);
+  if (found) return found;
+  throw new RangeError(
+    `Unknown Euler sequence ${JSON.stringify(seq)}. Valid sequences: ` +
+      `${EULER_SEQUENCES.join(', ')} (upper case intrinsic, lower case extrinsic).`,
+  );
+}
 
 /** Whether the string is one of the 24 conventions. */
 export function isEulerSequence(value: string): value is EulerSequence {
-  return VALID.has(value);
+  return INFO.has(value);
 }
 
 /**
@@ -61,31 +87,23 @@ export function isEulerSequence(value: string): value is EulerSequence {
  * @throws RangeError naming the 24 valid conventions.
  */
 export function parseEulerSequence(value: string): EulerSequence {
-  if (isEulerSequence(value)) return value;
-  throw new RangeError(
-    `Unknown Euler sequence ${JSON.stringify(value)}. Valid sequences: ` +
-      `${EULER_SEQUENCES.join(', ')} (upper case intrinsic, lower case extrinsic).`,
-  );
+  info(value);
+  return value as EulerSequence;
 }
 
 /** Whether the convention is intrinsic (upper case: rotations about the moving body axes). */
 export function isIntrinsic(seq: EulerSequence): boolean {
-  return seq === seq.toUpperCase();
+  return info(seq).intrinsic;
 }
 
 /** Whether the convention is proper Euler (first and last axis the same) rather than Tait–Bryan. */
 export function isProperEuler(seq: EulerSequence): boolean {
-  return seq[0] === seq[2];
+  return info(seq).proper;
 }
 
-/** The three axes of a convention as indices, in letter order. */
-export function sequenceAxes(seq: EulerSequence): [AxisIndex, AxisIndex, AxisIndex] {
-  const s = parseEulerSequence(seq).toLowerCase();
-  return [axisIndex(s, 0), axisIndex(s, 1), axisIndex(s, 2)];
-}
-
-function axisIndex(lower: string, position: number): AxisIndex {
-  return (lower.charCodeAt(position) - 120) as AxisIndex; // 'x' = 120
+/** The three axes of a convention as indices (0 = x, 1 = y, 2 = z), in letter order. */
+export function sequenceAxes(seq: EulerSequence): readonly [AxisIndex, AxisIndex, AxisIndex] {
+  return info(seq).axes;
 }
 
 /**
@@ -126,11 +144,13 @@ const elementary: quat = new Float64Array(4);
  * @throws RangeError for an unknown convention.
  */
 export function quatFromEuler(out: quat, angles: ReadonlyVec3, seq: EulerSequence): quat {
-  const [first, second, third] = sequenceAxes(seq);
+  const { axes, intrinsic } = info(seq);
+  const first = axes[0],
+    second = axes[1],
+    third = axes[2];
   const a0 = angles[0],
     a1 = angles[1],
     a2 = angles[2];
-  const intrinsic = isIntrinsic(seq);
   quatFromAxisIndex(out, first, a0);
   quatFromAxisIndex(elementary, second, a1);
   if (intrinsic) hamilton(out, out, elementary);
@@ -166,11 +186,10 @@ const LOCK_EPSILON = 1e-7;
  * @throws RangeError for an unknown convention.
  */
 export function eulerFromQuat(out: vec3, q: ReadonlyQuat, seq: EulerSequence): vec3 {
-  const axes = sequenceAxes(seq);
-  const extrinsic = !isIntrinsic(seq);
+  const { axes, intrinsic, proper: symmetric } = info(seq);
+  const extrinsic = !intrinsic;
   const i = extrinsic ? axes[0] : axes[2];
   const j = axes[1];
-  const symmetric = isProperEuler(seq);
   const k = symmetric ? 3 - i - j : extrinsic ? axes[2] : axes[0];
   // +1 when (i, j, k) is an even permutation of (0, 1, 2), −1 when odd.
   const sign = ((i - j) * (j - k) * (k - i)) / 2;
@@ -194,7 +213,7 @@ export function eulerFromQuat(out: vec3, q: ReadonlyQuat, seq: EulerSequence): v
 
   // The angles of the extrinsic reading: about axes i, j, k in turn.
   let first: number, third: number;
-  let middle = 2 * Math.atan2(Math.hypot(c, d), Math.hypot(a, b));
+  let middle = 2 * Math.atan2(length2(c, d), length2(a, b));
   const halfSum = Math.atan2(b, a);
   const halfDiff = Math.atan2(d, c);
   const lockedAtZero = Math.abs(middle) <= LOCK_EPSILON;
@@ -238,9 +257,7 @@ export function eulerFromMat3(out: vec3, m: ReadonlyMat3, seq: EulerSequence): v
  */
 export function gimbalLockDistance(angles: ReadonlyVec3, seq: EulerSequence): number {
   const middle = angles[1];
-  return isProperEuler(parseEulerSequence(seq))
-    ? Math.abs(Math.sin(middle))
-    : Math.abs(Math.cos(middle));
+  return info(seq).proper ? Math.abs(Math.sin(middle)) : Math.abs(Math.cos(middle));
 }
 
 /** The angle moved into [−π, π]. */

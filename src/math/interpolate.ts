@@ -7,6 +7,7 @@
  * the long arc the lecture shows can be followed.
  */
 import type { quat, ReadonlyQuat, vec3 } from 'gl-matrix';
+import { length4 } from './internal';
 import { conjugate, dot4, hamilton, normalizeQuat, quatExp, quatLog } from './quat';
 
 export type InterpolationPath = 'shortest' | 'direct';
@@ -55,9 +56,8 @@ export function nlerp(
 /**
  * Spherical linear interpolation (Shoemake 1985; lecture, "Slerp"):
  *   slerp(a, b, t) = sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b,  cos Ω = a·b,
- * along the great arc of S³ at constant angular speed. Expects unit keys. Ω comes from
- * 2·atan2(|a − b|, |a + b|) near 0 and π, where acos(a·b) loses its digits; very close keys use
- * nlerp (the same to rounding); nearly opposite keys walk from a along the perpendicular direction of
+ * along the great arc of S³ at constant angular speed. Expects unit keys. Very close keys use nlerp
+ * (the same to rounding); nearly opposite keys walk from a along the perpendicular direction of
  * their plane, and exactly opposite ones (Ω = π, every great circle joins them) through a fixed
  * perpendicular quaternion, so the result is always unit, never NaN.
  */
@@ -68,83 +68,87 @@ export function slerp(
   t: number,
   path: InterpolationPath = 'shortest',
 ): quat {
+  // Kept short on purpose: under V8's inlining limit, so a caller's loop pays no call (or boxing).
   const ax = a[0],
     ay = a[1],
     az = a[2],
     aw = a[3];
-  let bx = b[0],
+  const bx = b[0],
     by = b[1],
     bz = b[2],
     bw = b[3];
-  let cosine = ax * bx + ay * by + az * bz + aw * bw;
-  if (path === 'shortest' && cosine < 0) {
-    bx = -bx;
-    by = -by;
-    bz = -bz;
-    bw = -bw;
-    cosine = -cosine;
-  }
-  let omega: number;
-  if (Math.abs(cosine) < 0.9) {
-    omega = Math.acos(cosine);
-  } else {
-    const dx = ax - bx,
-      dy = ay - by,
-      dz = az - bz,
-      dw = aw - bw;
-    const sx = ax + bx,
-      sy = ay + by,
-      sz = az + bz,
-      sw = aw + bw;
-    omega =
-      2 *
-      Math.atan2(
-        Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw),
-        Math.sqrt(sx * sx + sy * sy + sz * sz + sw * sw),
-      );
-  }
-  let wa: number, wb: number;
-  if (omega < 1e-6) {
-    wa = 1 - t;
-    wb = t;
-  } else if (Math.PI - omega < 1e-3) {
-    // Nearly opposite keys: the weights above would be huge and cancel. Walk instead from a along
-    // the unit p ⟂ a in the plane of a and b: out = cos(tΩ) a + sin(tΩ) p. Gram–Schmidt twice keeps
-    // p exactly perpendicular to a however small b + a is. When b = −a exactly every great circle
-    // joins them, and p = a·(−k) is taken.
-    let px = bx - cosine * ax,
-      py = by - cosine * ay,
-      pz = bz - cosine * az,
-      pw = bw - cosine * aw;
-    const along = px * ax + py * ay + pz * az + pw * aw;
-    px -= along * ax;
-    py -= along * ay;
-    pz -= along * az;
-    pw -= along * aw;
-    let length = Math.hypot(px, py, pz, pw);
-    if (!(length > 1e-150)) {
-      px = -ay;
-      py = ax;
-      pz = -aw;
-      pw = az;
-      length = Math.hypot(px, py, pz, pw);
-    }
-    const c = Math.cos(t * omega),
-      s = Math.sin(t * omega) / length;
-    out[0] = c * ax + s * px;
-    out[1] = c * ay + s * py;
-    out[2] = c * az + s * pz;
-    out[3] = c * aw + s * pw;
-    return normalizeQuat(out, out);
-  } else {
-    const sine = Math.sin(omega);
-    wa = Math.sin((1 - t) * omega) / sine;
-    wb = Math.sin(t * omega) / sine;
-  }
+  const dot = ax * bx + ay * by + az * bz + aw * bw;
+  const sign = dot < 0 && path === 'shortest' ? -1 : 1;
+  const cosine = sign * dot;
+  // acos loses digits near 0 and π, but near 0 the weights do not care (they tend to 1 − t and t)
+  // and near π the branch for opposite keys takes over.
+  const omega = Math.acos(cosine > 1 ? 1 : cosine < -1 ? -1 : cosine);
+  // Very close keys: nlerp is the same to rounding, and exactly unit. Nearly opposite: see there.
+  if (!(omega > 1e-6)) return nlerp(out, a, b, t, path);
+  if (Math.PI - omega < 1e-3) return slerpNearlyOpposite(out, a, b, t, path);
+  const sine = Math.sin(omega);
+  const wa = Math.sin((1 - t) * omega) / sine;
+  const wb = (sign * Math.sin(t * omega)) / sine;
   out[0] = wa * ax + wb * bx;
   out[1] = wa * ay + wb * by;
   out[2] = wa * az + wb * bz;
   out[3] = wa * aw + wb * bw;
+  return out;
+}
+
+/** slerp's branch for nearly opposite keys (Ω near π), apart so the common path stays small. */
+function slerpNearlyOpposite(
+  out: quat,
+  a: ReadonlyQuat,
+  b: ReadonlyQuat,
+  t: number,
+  path: InterpolationPath,
+): quat {
+  const ax = a[0],
+    ay = a[1],
+    az = a[2],
+    aw = a[3];
+  const cosine = dot4(a, b);
+  const sign = path === 'shortest' && cosine < 0 ? -1 : 1;
+  const bx = sign * b[0],
+    by = sign * b[1],
+    bz = sign * b[2],
+    bw = sign * b[3];
+  const c0 = sign * cosine;
+  // Here acos(a·b) has lost digits; 2 atan2(|a − b|, |a + b|) has not.
+  const omega =
+    2 *
+    Math.atan2(
+      length4(ax - bx, ay - by, az - bz, aw - bw),
+      length4(ax + bx, ay + by, az + bz, aw + bw),
+    );
+  // Nearly opposite keys: the weights above would be huge and cancel. Walk instead from a along
+  // the unit p ⟂ a in the plane of a and b: out = cos(tΩ) a + sin(tΩ) p. Gram–Schmidt twice keeps
+  // p exactly perpendicular to a however small b + a is. When b = −a exactly every great circle
+  // joins them, and p = a·(−k) is taken.
+  let px = bx - c0 * ax,
+    py = by - c0 * ay,
+    pz = bz - c0 * az,
+    pw = bw - c0 * aw;
+  const along = px * ax + py * ay + pz * az + pw * aw;
+  px -= along * ax;
+  py -= along * ay;
+  pz -= along * az;
+  pw -= along * aw;
+  let length = length4(px, py, pz, pw);
+  if (!(length > 1e-150)) {
+    px = -ay;
+    py = ax;
+    pz = -aw;
+    pw = az;
+    length = length4(px, py, pz, pw);
+  }
+  const c = Math.cos(t * omega),
+    s = Math.sin(t * omega) / length;
+  out[0] = c * ax + s * px;
+  out[1] = c * ay + s * py;
+  out[2] = c * az + s * pz;
+  out[3] = c * aw + s * pw;
   return normalizeQuat(out, out);
 }
 

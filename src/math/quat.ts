@@ -7,7 +7,7 @@
  * comment says it must be unit.
  */
 import type { mat3, quat, ReadonlyMat3, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
-import { direction } from './internal';
+import { direction, length3, length4 } from './internal';
 
 const scratchA: quat = new Float64Array(4);
 const scratchB: quat = new Float64Array(4);
@@ -28,7 +28,7 @@ export function dot4(p: ReadonlyQuat, q: ReadonlyQuat): number {
 
 /** The length |q| = √(q0² + q1² + q2² + q3²), without overflow for huge components. */
 export function quatLength(q: ReadonlyQuat): number {
-  return Math.hypot(q[0], q[1], q[2], q[3]);
+  return length4(q[0], q[1], q[2], q[3]);
 }
 
 /**
@@ -38,10 +38,19 @@ export function quatLength(q: ReadonlyQuat): number {
 export function normalizeQuat(out: quat, q: ReadonlyQuat): quat {
   const length = quatLength(q);
   if (!(length > 0) || !Number.isFinite(length)) return identityQuat(out);
-  out[0] = q[0] / length;
-  out[1] = q[1] / length;
-  out[2] = q[2] / length;
-  out[3] = q[3] / length;
+  // 1/length overflows for subnormal lengths; dividing then is exact.
+  const inverseLength = length > 1e-300 ? 1 / length : 0;
+  if (inverseLength === 0) {
+    out[0] = q[0] / length;
+    out[1] = q[1] / length;
+    out[2] = q[2] / length;
+    out[3] = q[3] / length;
+    return out;
+  }
+  out[0] = q[0] * inverseLength;
+  out[1] = q[1] * inverseLength;
+  out[2] = q[2] * inverseLength;
+  out[3] = q[3] * inverseLength;
   return out;
 }
 
@@ -112,7 +121,7 @@ export function quatExp(out: quat, q: ReadonlyQuat): quat {
   const x = q[0],
     y = q[1],
     z = q[2];
-  const angle = Math.hypot(x, y, z);
+  const angle = length3(x, y, z);
   const scale = Math.exp(q[3]);
   // sin(θ)/θ → 1 as θ → 0; the series keeps full precision where the division would not.
   const sinc = angle < 1e-4 ? 1 - (angle * angle) / 6 : Math.sin(angle) / angle;
@@ -133,9 +142,9 @@ export function quatLog(out: quat, q: ReadonlyQuat): quat {
     y = q[1],
     z = q[2],
     w = q[3];
-  const length = Math.hypot(x, y, z, w);
+  const length = length4(x, y, z, w);
   if (!(length > 0)) throw new RangeError('The zero quaternion has no logarithm.');
-  const vectorLength = direction(out, x, y, z);
+  const vectorLength = direction(out, q);
   if (vectorLength === 0) {
     // A real number: log of a positive one is real; of a negative one, π about any axis (x here).
     out[0] = w < 0 ? Math.PI : 0;
@@ -245,7 +254,7 @@ export function rotateVec3Sandwich(out: vec3, q: ReadonlyQuat, v: ReadonlyVec3):
  * "Quatérnios unitários como rotações"). The axis need not be unit; a zero axis gives the identity.
  */
 export function quatFromAxisAngle(out: quat, axis: ReadonlyVec3, angleInRadians: number): quat {
-  const length = Math.hypot(axis[0], axis[1], axis[2]);
+  const length = length3(axis[0], axis[1], axis[2]);
   if (!(length > 0) || !Number.isFinite(length)) return identityQuat(out);
   const s = Math.sin(angleInRadians / 2) / length;
   out[0] = s * axis[0];
@@ -262,18 +271,19 @@ export function quatFromAxisAngle(out: quat, axis: ReadonlyVec3, angleInRadians:
  * the axis is (1, 0, 0) and the angle 0.
  */
 export function axisAngleFromQuat(outAxis: vec3, q: ReadonlyQuat): number {
-  const x = q[0],
-    y = q[1],
-    z = q[2],
-    w = q[3];
+  const w = q[3];
   // q and −q are the same rotation; the one with q0 ≥ 0 has its angle in [0, π].
-  const sign = w < 0 ? -1 : 1;
-  const vectorLength = direction(outAxis, sign * x, sign * y, sign * z);
+  const vectorLength = direction(outAxis, q);
   if (vectorLength === 0) {
     outAxis[0] = 1;
     outAxis[1] = 0;
     outAxis[2] = 0;
     return 0;
+  }
+  if (w < 0) {
+    outAxis[0] = -outAxis[0];
+    outAxis[1] = -outAxis[1];
+    outAxis[2] = -outAxis[2];
   }
   return 2 * Math.atan2(vectorLength, Math.abs(w));
 }
@@ -286,7 +296,7 @@ export function quatFromRotationVector(out: quat, rotationVector: ReadonlyVec3):
   const x = rotationVector[0],
     y = rotationVector[1],
     z = rotationVector[2];
-  const angle = Math.hypot(x, y, z);
+  const angle = length3(x, y, z);
   // sin(θ/2)/θ, with its Taylor series near 0 (as scipy does).
   const scale =
     angle < 1e-3
@@ -321,35 +331,43 @@ export function mat3FromQuat(out: mat3, q: ReadonlyQuat): mat3 {
     z = q[2],
     w = q[3];
   const lengthSquared = x * x + y * y + z * z + w * w;
-  const s = lengthSquared > 0 ? 2 / lengthSquared : 0;
-  const xx = s * x * x,
-    yy = s * y * y,
-    zz = s * z * z;
-  const xy = s * x * y,
-    xz = s * x * z,
-    yz = s * y * z;
-  const wx = s * w * x,
-    wy = s * w * y,
-    wz = s * w * z;
+  // s = 2/|q|². Near |q| = 1, 1/L = 2 − L to within (1 − L)² (below rounding when |1 − L| < 1e-8),
+  // which spares the division for the unit quaternions the lesson passes in.
+  const near = lengthSquared - 1;
+  const s =
+    near > -1e-8 && near < 1e-8
+      ? 2 * (2 - lengthSquared)
+      : lengthSquared > 0
+        ? 2 / lengthSquared
+        : 0;
+  const xx = x * x,
+    yy = y * y,
+    zz = z * z;
+  const xy = x * y,
+    xz = x * z,
+    yz = y * z;
+  const wx = w * x,
+    wy = w * y,
+    wz = w * z;
   // Column 0
-  out[0] = 1 - yy - zz;
-  out[1] = xy + wz;
-  out[2] = xz - wy;
+  out[0] = 1 - s * (yy + zz);
+  out[1] = s * (xy + wz);
+  out[2] = s * (xz - wy);
   // Column 1
-  out[3] = xy - wz;
-  out[4] = 1 - xx - zz;
-  out[5] = yz + wx;
+  out[3] = s * (xy - wz);
+  out[4] = 1 - s * (xx + zz);
+  out[5] = s * (yz + wx);
   // Column 2
-  out[6] = xz + wy;
-  out[7] = yz - wx;
-  out[8] = 1 - xx - yy;
+  out[6] = s * (xz + wy);
+  out[7] = s * (yz - wx);
+  out[8] = 1 - s * (xx + yy);
   return out;
 }
 
 /**
- * The quaternion (w ≥ 0, unit) of a rotation matrix (column-major). Shepperd's method: start from
- * the largest of the trace and the three diagonal entries, so no square root of a small number is
- * ever divided by, and 180° turns (trace = −1) come out exact. A matrix that is not quite a rotation
+ * The quaternion (w ≥ 0, unit) of a rotation matrix (column-major). Shepperd's method: pivot on the
+ * scalar when the trace is positive, else on the largest diagonal entry, so no square root of a small
+ * number is ever divided by, and 180° turns (trace = −1) come out exact. A matrix that is not quite a rotation
  * gives a nearby rotation; see `reorthonormalize` for the nearest one.
  */
 export function quatFromMat3(out: quat, m: ReadonlyMat3): quat {
@@ -365,36 +383,59 @@ export function quatFromMat3(out: quat, m: ReadonlyMat3): quat {
     r22 = m[8];
   const trace = r00 + r11 + r22;
   let x: number, y: number, z: number, w: number;
-  if (trace >= r00 && trace >= r11 && trace >= r22) {
-    const s = 2 * Math.sqrt(Math.max(0, 1 + trace)); // s = 4w
-    w = s / 4;
-    x = (r21 - r12) / s;
-    y = (r02 - r20) / s;
-    z = (r10 - r01) / s;
+  // A positive trace means w > ½: the scalar is a safe pivot (the common case, one comparison).
+  if (trace > 0) {
+    const s = Math.sqrt(Math.max(0, 1 + trace)); // s = 2w
+    const k = 0.5 / s;
+    w = s / 2;
+    x = (r21 - r12) * k;
+    y = (r02 - r20) * k;
+    z = (r10 - r01) * k;
   } else if (r00 >= r11 && r00 >= r22) {
-    const s = 2 * Math.sqrt(Math.max(0, 1 + r00 - r11 - r22)); // s = 4x
-    x = s / 4;
-    w = (r21 - r12) / s;
-    y = (r01 + r10) / s;
-    z = (r02 + r20) / s;
+    const s = Math.sqrt(Math.max(0, 1 + r00 - r11 - r22)); // s = 2x
+    const k = 0.5 / s;
+    x = s / 2;
+    w = (r21 - r12) * k;
+    y = (r01 + r10) * k;
+    z = (r02 + r20) * k;
   } else if (r11 >= r22) {
-    const s = 2 * Math.sqrt(Math.max(0, 1 - r00 + r11 - r22)); // s = 4y
-    y = s / 4;
-    w = (r02 - r20) / s;
-    x = (r01 + r10) / s;
-    z = (r12 + r21) / s;
+    const s = Math.sqrt(Math.max(0, 1 - r00 + r11 - r22)); // s = 2y
+    const k = 0.5 / s;
+    y = s / 2;
+    w = (r02 - r20) * k;
+    x = (r01 + r10) * k;
+    z = (r12 + r21) * k;
   } else {
-    const s = 2 * Math.sqrt(Math.max(0, 1 - r00 - r11 + r22)); // s = 4z
-    z = s / 4;
-    w = (r10 - r01) / s;
-    x = (r02 + r20) / s;
-    y = (r12 + r21) / s;
+    const s = Math.sqrt(Math.max(0, 1 - r00 - r11 + r22)); // s = 2z
+    const k = 0.5 / s;
+    z = s / 2;
+    w = (r10 - r01) * k;
+    x = (r02 + r20) * k;
+    y = (r12 + r21) * k;
+  }
+  // Unit, with w ≥ 0 (w can only come out negative in the last three branches). A matrix with NaN
+  // or infinite entries gives the identity, through normalizeQuat.
+  // A rotation gives |q| = 1 up to rounding, which one Newton step, q(3 − |q|²)/2, removes without
+  // a square root; anything further from unit (a drifted matrix) is normalized in full.
+  const deviation = x * x + y * y + z * z + w * w - 1;
+  if (deviation > -1e-6 && deviation < 1e-6) {
+    const k = w < 0 ? (deviation - 2) * 0.5 : (2 - deviation) * 0.5;
+    out[0] = x * k;
+    out[1] = y * k;
+    out[2] = z * k;
+    out[3] = w * k;
+    return out;
   }
   out[0] = x;
   out[1] = y;
   out[2] = z;
   out[3] = w;
-  if (!Number.isFinite(x + y + z + w)) return identityQuat(out);
   normalizeQuat(out, out);
-  return w < 0 ? canonical(out, out) : out;
+  if (w < 0) {
+    out[0] = -out[0];
+    out[1] = -out[1];
+    out[2] = -out[2];
+    out[3] = -out[3];
+  }
+  return out;
 }

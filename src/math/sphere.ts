@@ -4,7 +4,7 @@
  * projection, with its 4D angles (lecture, "Produto interno" and "Hiperesferas").
  */
 import type { quat, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
-import { direction } from './internal';
+import { direction, length3 } from './internal';
 import { identityQuat, normalizeQuat } from './quat';
 
 const unitFrom: vec3 = new Float64Array(3);
@@ -19,8 +19,8 @@ const axis: vec3 = new Float64Array(3);
  * axis perpendicular to p; a zero vector gives the identity.
  */
 export function greatCircleRotation(out: quat, p: ReadonlyVec3, pPrime: ReadonlyVec3): quat {
-  if (direction(unitFrom, p[0], p[1], p[2]) === 0) return identityQuat(out);
-  if (direction(unitTo, pPrime[0], pPrime[1], pPrime[2]) === 0) return identityQuat(out);
+  if (direction(unitFrom, p) === 0) return identityQuat(out);
+  if (direction(unitTo, pPrime) === 0) return identityQuat(out);
   const ax = unitFrom[0],
     ay = unitFrom[1],
     az = unitFrom[2];
@@ -31,21 +31,25 @@ export function greatCircleRotation(out: quat, p: ReadonlyVec3, pPrime: Readonly
   let cx = ay * bz - az * by,
     cy = az * bx - ax * bz,
     cz = ax * by - ay * bx;
-  const sine = Math.hypot(cx, cy, cz);
+  const sine = length3(cx, cy, cz);
   // Remove the rounding that tilts the axis toward p (it matters when p × p′ is tiny).
   const along = cx * ax + cy * ay + cz * az;
   cx -= along * ax;
   cy -= along * ay;
   cz -= along * az;
-  if (direction(axis, cx, cy, cz) === 0) {
+  axis[0] = cx;
+  axis[1] = cy;
+  axis[2] = cz;
+  if (direction(axis, axis) === 0) {
     if (cosine > 0) return identityQuat(out);
     // Opposite: an axis perpendicular to p, through the coordinate axis least aligned with it.
     const absX = Math.abs(ax),
       absY = Math.abs(ay),
       absZ = Math.abs(az);
-    if (absX <= absY && absX <= absZ) direction(axis, 0, -az, ay);
-    else if (absY <= absZ) direction(axis, az, 0, -ax);
-    else direction(axis, -ay, ax, 0);
+    if (absX <= absY && absX <= absZ) setVec3(axis, 0, -az, ay);
+    else if (absY <= absZ) setVec3(axis, az, 0, -ax);
+    else setVec3(axis, -ay, ax, 0);
+    direction(axis, axis);
   }
   const half = Math.atan2(sine, cosine) / 2;
   const s = Math.sin(half);
@@ -78,7 +82,7 @@ export function stereographicProjection(out: vec3, q: ReadonlyQuat): vec3 {
     return out;
   }
   // Near −1, 1 + w cancels; for unit q it equals |v|² / (1 − w), which does not.
-  const vectorLength = direction(out, x, y, z);
+  const vectorLength = direction(out, q);
   if (vectorLength === 0) {
     out[0] = 1;
     out[1] = 0;
@@ -122,4 +126,11 @@ export function angle4D(p: ReadonlyQuat, q: ReadonlyQuat): number {
 export function rotationAngleBetween(p: ReadonlyQuat, q: ReadonlyQuat): number {
   const phi = angle4D(p, q);
   return 2 * Math.min(phi, Math.PI - phi);
+}
+
+function setVec3(out: vec3, x: number, y: number, z: number): vec3 {
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  return out;
 }

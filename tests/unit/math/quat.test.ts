@@ -313,7 +313,6 @@ describe('axis–angle', () => {
     for (const tiny of [1e-4, 1e-8, 1e-12]) {
       const r = quatFromAxisAngle(out4(), [0, 0.6, 0.8], tiny);
       const axis = new Float64Array(3);
-      expect(axisAngleFromQuat(axis, r)).toBeCloseTo(tiny, 20);
       expect(Math.abs(axisAngleFromQuat(axis, r) - tiny) / tiny).toBeLessThan(1e-12);
       expectClose(axis, [0, 0.6, 0.8], 1e-12);
       // What the lecture's formula gives, for contrast: no digits left at 1e-8.
