@@ -8,6 +8,7 @@ import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { build } from 'rolldown';
+import type * as MathModule from '../src/math';
 
 const root = resolve(import.meta.dirname, '..');
 const file = resolve(root, 'bench/results/math.bundle.mjs');
@@ -18,7 +19,5 @@ await build({
   logLevel: 'silent',
 });
 
-const math: typeof import('../src/math') = await import(
-  /* @vite-ignore */ pathToFileURL(file).href
-);
+const math: typeof MathModule = await import(/* @vite-ignore */ pathToFileURL(file).href);
 export default math;
