@@ -22,7 +22,7 @@ export default defineConfig({
   },
   // The built site (`npm run test:e2e` builds first), as a static host would serve it.
   webServer: {
-    command: `npx vite preview --port ${port} --strictPort --bypass-lock`,
+    command: `npx vite preview --mode test --port ${port} --strictPort --bypass-lock`,
     url: `http://localhost:${port}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 30_000,

@@ -1,3 +1,4 @@
+import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 import { slidePages } from './build/slide-pages.ts';
 
@@ -9,11 +10,22 @@ function base(): string {
   return value.endsWith('/') ? value : `${value}/`;
 }
 
-export default defineConfig({
+/**
+ * `--mode test` (what `npm run test:e2e` builds) adds the end-to-end harness pages and writes to
+ * dist-test/, so the deployable dist/ never holds them.
+ */
+export default defineConfig(({ mode }) => ({
   root,
   base: base(),
   plugins: [slidePages(root)],
-  build: { target: 'es2022', sourcemap: true },
+  build: {
+    target: 'es2022',
+    sourcemap: true,
+    outDir: mode === 'test' ? 'dist-test' : 'dist',
+    ...(mode === 'test'
+      ? { rollupOptions: { input: { 'harness/gl': resolve(root, 'tests/e2e/harness/gl.html') } } }
+      : {}),
+  },
   server: { port: 5173 },
   preview: { port: 4173, strictPort: true },
-});
+}));

@@ -96,4 +96,28 @@ if (existsSync(allocationsPath)) {
   console.log(`\n(No ${allocationsPath}: the allocation check did not run.)`);
 }
 
+const framesPath = resolve(here, 'results/frames.json');
+if (existsSync(framesPath)) {
+  const frames = JSON.parse(readFileSync(framesPath, 'utf8'));
+  console.log(`\n## Frame time at 800×600 (${frames[0]?.renderer ?? 'unknown renderer'})\n`);
+  console.log(
+    '| scene | multisampling | triangles | quaternion shader (ms) | matrix shader (ms) | ratio | < 8 ms? |',
+  );
+  console.log('| --- | --- | ---: | ---: | ---: | ---: | :---: |');
+  for (const row of frames) {
+    const ratio = row.quaternionMs / row.matrixMs;
+    const fast = row.quaternionMs < 8;
+    // The goals apply to what the site does (mode 'auto'); the forced-MSAA rows are for scale.
+    if (row.mode === 'auto' && (!fast || ratio > 1.05)) failures++;
+    const sampling = `${row.antialias ? '4× MSAA' : 'none'} (${row.mode === 'auto' ? 'site setting' : 'forced'})`;
+    console.log(
+      `| ${row.scene} | ${sampling} | ${row.triangles} | ` +
+        `${fmt(row.quaternionMs)} | ${fmt(row.matrixMs)} | ${fmt(ratio, 3)} | ${fast ? 'yes' : 'NO'} |`,
+    );
+  }
+  console.log('\nMedian over batches of 10 frames, each frame ended by a 1-pixel readPixels.');
+} else {
+  console.log(`\n(No ${framesPath}: the frame-time bench did not run.)`);
+}
+
 if (strict && failures > 0) process.exit(1);

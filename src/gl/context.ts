@@ -1,0 +1,103 @@
+/**
+ * Getting a WebGL2 context, or telling the person why there is none, where the demo would be.
+ */
+
+export interface ContextOptions {
+  /**
+   * Smooth edges. 'auto' (the default, for the site) turns them on unless WebGL runs in software
+   * (SwiftShader, llvmpipe: a laptop without a usable GPU), where 4× multisampling costs about three
+   * times the frame. Pixel tests pass false for exact, repeatable pixels.
+   */
+  readonly antialias?: boolean | 'auto';
+  /** Keep the drawing buffer after compositing, so tests can read pixels back at any time. */
+  readonly preserveDrawingBuffer?: boolean;
+}
+
+/** WebGL2 on the canvas, or null when the browser or the machine cannot provide it. */
+export function createContext(
+  canvas: HTMLCanvasElement | OffscreenCanvas,
+  options: ContextOptions = {},
+): WebGL2RenderingContext | null {
+  const antialias = options.antialias ?? 'auto';
+  const attributes: WebGLContextAttributes = {
+    antialias: antialias === 'auto' ? !isSoftwareRenderer() : antialias,
+    preserveDrawingBuffer: options.preserveDrawingBuffer ?? false,
+    alpha: false,
+    depth: true,
+    stencil: false,
+    powerPreference: 'default',
+  };
+  try {
+    return canvas.getContext('webgl2', attributes) as WebGL2RenderingContext | null;
+  } catch {
+    return null;
+  }
+}
+
+let software: boolean | undefined;
+
+/**
+ * Whether this browser's WebGL renders on the CPU. Asked once per page, of a throw-away 1×1
+ * context that is released at once.
+ */
+export function isSoftwareRenderer(): boolean {
+  if (software !== undefined) return software;
+  software = false;
+  try {
+    const canvas =
+      typeof OffscreenCanvas !== 'undefined'
+        ? new OffscreenCanvas(1, 1)
+        : document.createElement('canvas');
+    const gl = canvas.getContext('webgl2') as WebGL2RenderingContext | null;
+    if (!gl) return software;
+    let renderer = String(gl.getParameter(gl.RENDERER));
+    // Chromium answers a generic name; the real one needs the debug extension (Firefox gives it
+    // directly, and warns when the extension is asked for, so it is asked only when needed).
+    if (/^WebKit WebGL$/i.test(renderer)) {
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      if (info) renderer = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
+    }
+    software = /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+  } catch {
+    // No answer: keep antialiasing on.
+  }
+  return software;
+}
+
+const MESSAGES = {
+  pt: {
+    title: 'Esta demonstração precisa de WebGL2',
+    body:
+      'O navegador não conseguiu criar um contexto WebGL2. Atualize o navegador (Chrome, Edge, ' +
+      'Firefox ou Safari recentes funcionam) e verifique se a aceleração gráfica está ativada nas ' +
+      'configurações. O texto e as fórmulas da aula continuam disponíveis.',
+  },
+  en: {
+    title: 'This demo needs WebGL2',
+    body:
+      'The browser could not create a WebGL2 context. Update the browser (recent Chrome, Edge, ' +
+      'Firefox or Safari work) and check that graphics acceleration is enabled in its settings. ' +
+      'The lesson’s text and formulas are still here.',
+  },
+} as const;
+
+export type Language = keyof typeof MESSAGES;
+
+/**
+ * Replaces the canvas with a short explanation (text only, never HTML from elsewhere), so the page
+ * shows why the demo is missing instead of a blank rectangle. Returns the message element.
+ */
+export function showNoWebGL(canvas: HTMLCanvasElement, language: Language = 'pt'): HTMLElement {
+  const text = MESSAGES[language];
+  const box = document.createElement('div');
+  box.className = 'no-webgl';
+  box.setAttribute('role', 'alert');
+  const title = document.createElement('strong');
+  title.textContent = text.title;
+  const body = document.createElement('p');
+  body.textContent = text.body;
+  box.append(title, body);
+  canvas.replaceWith(box);
+  return box;
+}

@@ -1,0 +1,5 @@
+/** The lesson's meshes. */
+export * from './mesh';
+export { createCube } from './cube';
+export { createAirplane } from './airplane';
+export { createArrow, createAxes, createGreatCircle, createSphere, createTorus } from './shapes';

@@ -1,0 +1,164 @@
+import { expect, test, type Page } from '@playwright/test';
+import { watchConsole } from './console';
+import type { GlHarness } from './harness/gl-harness';
+
+const HARNESS = './tests/e2e/harness/gl.html';
+
+async function open(page: Page): Promise<string[]> {
+  const problems = watchConsole(page);
+  await page.goto(HARNESS);
+  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+  return problems;
+}
+
+const harness = () => (window as unknown as { glHarness: GlHarness }).glHarness;
+
+test.describe('the quaternion vertex shader', () => {
+  test('quatRotate on the GPU matches rotateVec3 on 1000 random (q, v) pairs within 1e-5', async ({
+    page,
+  }) => {
+    await open(page);
+    const result = (await page.evaluate(`(${harness})().feedback(1000, 7)`)) as ReturnType<
+      GlHarness['feedback']
+    >;
+    expect(result.count).toBe(1000);
+    expect(result.glError).toBe(0);
+    expect(result.maxError, JSON.stringify(result.worst)).toBeLessThanOrEqual(1e-5);
+    // And the capture is not trivially zero: the worst case has a real rotated vector.
+    expect(Math.hypot(...result.worst.got)).toBeGreaterThan(0);
+  });
+
+  test('draws the same image as the matrix shader for 20 random rotations', async ({ page }) => {
+    await open(page);
+    const { results, glError } = (await page.evaluate(
+      `(${harness})().renderParity(20, 11)`,
+    )) as ReturnType<GlHarness['renderParity']>;
+    expect(glError).toBe(0);
+    expect(results).toHaveLength(20);
+    for (const [i, r] of results.entries()) {
+      expect(r.covered, `rotation ${i}: the airplane must cover part of the image`).toBeGreaterThan(
+        0.03,
+      );
+      expect(
+        r.differing,
+        `rotation ${i}: share of pixels differing by more than 1`,
+      ).toBeLessThanOrEqual(0.001);
+    }
+  });
+
+  const poses: [string, number[], number[]][] = [
+    ['90° about Z', [0, 0, Math.SQRT1_2, Math.SQRT1_2], [0, 1, 0]],
+    ['180° about X', [1, 0, 0, 0], [1, 0, 0]],
+    ['120° about (1, 1, 1)', [0.5, 0.5, 0.5, 0.5], [0, 1, 0]],
+  ];
+  for (const [name, rotation, landsAt] of poses) {
+    test(`after ${name}, the +X marker lands where the CPU predicts (±1 px)`, async ({ page }) => {
+      await open(page);
+      const result = (await page.evaluate(
+        `(${harness})().markerPose(${JSON.stringify(rotation)})`,
+      )) as ReturnType<GlHarness['markerPose']>;
+      expect(result.glError).toBe(0);
+      result.rotated.forEach((c, i) => expect(c).toBeCloseTo(landsAt[i]!, 12));
+      expect(result.pixels, 'marker pixels found').toBeGreaterThan(20);
+      expect(result.found).not.toBeNull();
+      expect(Math.abs(result.found![0]! - result.expected[0]!)).toBeLessThanOrEqual(1);
+      expect(Math.abs(result.found![1]! - result.expected[1]!)).toBeLessThanOrEqual(1);
+    });
+  }
+});
+
+test.describe('the WebGL layer', () => {
+  test('survives two context lose/restore cycles and draws again, with no console error', async ({
+    page,
+  }) => {
+    const problems = await open(page);
+    await page.evaluate(`(${harness})().startScene()`);
+    const scene = (expression: string) => page.evaluate(`(${harness})().scene.${expression}`);
+    await expect.poll(() => scene('frames()')).toBeGreaterThan(0);
+    expect(await scene('centreDrawn()')).toBe(true);
+    for (let cycle = 1; cycle <= 2; cycle++) {
+      const before = (await scene('frames()')) as number;
+      await scene('loseContext()');
+      await expect.poll(() => scene('lost()')).toBe(true);
+      await scene('restoreContext()');
+      await expect.poll(() => scene('lost()')).toBe(false);
+      await expect.poll(() => scene('frames()')).toBeGreaterThan(before);
+      expect(await scene('setups()')).toBe(cycle + 1);
+      expect(await scene('centreDrawn()')).toBe(true);
+    }
+    expect(problems).toEqual([]);
+  });
+
+  test('draws only on request: one frame for many requests, none while idle or off screen', async ({
+    page,
+  }) => {
+    await open(page);
+    await page.evaluate(`(${harness})().startScene()`);
+    const scene = (expression: string) => page.evaluate(`(${harness})().scene.${expression}`);
+    await expect.poll(() => scene('frames()')).toBeGreaterThan(0);
+    await page.waitForTimeout(300);
+    const idle = await scene('frames()');
+    await page.waitForTimeout(700);
+    expect(await scene('frames()'), 'no frame while nothing changes').toBe(idle);
+
+    await page.evaluate(
+      `(() => { const s = (${harness})().scene; for (let i = 0; i < 5; i++) s.request(); })()`,
+    );
+    await expect.poll(() => scene('frames()')).toBe((idle as number) + 1);
+    await page.waitForTimeout(300);
+    expect(await scene('frames()'), 'five requests, one frame').toBe((idle as number) + 1);
+
+    await page.evaluate(() => window.scrollTo(0, 2500));
+    await page.waitForTimeout(300);
+    const hidden = await scene('frames()');
+    await scene('request()');
+    await page.waitForTimeout(400);
+    expect(await scene('frames()'), 'nothing drawn off screen').toBe(hidden);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await expect.poll(() => scene('frames()')).toBe((hidden as number) + 1);
+  });
+
+  test('follows the canvas size and devicePixelRatio', async ({ browser }) => {
+    const context = await browser.newContext({
+      deviceScaleFactor: 2,
+      viewport: { width: 800, height: 600 },
+    });
+    const page = await context.newPage();
+    await open(page);
+    await page.evaluate(`(${harness})().startScene()`);
+    const scene = (expression: string) => page.evaluate(`(${harness})().scene.${expression}`);
+    await expect.poll(() => scene('size()')).toEqual([640, 480]);
+    await page.evaluate(() => {
+      const canvas = document.getElementById('view') as HTMLCanvasElement;
+      canvas.style.width = '200px';
+      canvas.style.height = '100px';
+    });
+    await expect.poll(() => scene('size()')).toEqual([400, 200]);
+    await context.close();
+  });
+
+  test('a shader with a syntax error gives an error naming the shader and the line', async ({
+    page,
+  }) => {
+    await open(page);
+    const message = (await page.evaluate(`(${harness})().brokenShader()`)) as string;
+    expect(message).toContain('The vertex shader "broken.vert" failed to compile');
+    const lines = message.split('\n');
+    const marked = lines.findIndex((l) => /^> +4 \| /.test(l));
+    expect(marked, message).toBeGreaterThan(0);
+    expect(lines[marked]).toContain('gl_Position = vec4(a_position, 1.0) +;');
+    expect(lines[marked + 1]).toMatch(/^\s+\^ .*0:4/);
+  });
+
+  test('without WebGL2, the page says so where the demo would be', async ({ page }) => {
+    await open(page);
+    for (const language of ['pt', 'en'] as const) {
+      const result = (await page.evaluate(`(${harness})().noWebGL('${language}')`)) as ReturnType<
+        GlHarness['noWebGL']
+      >;
+      expect(result.context).toBe(false);
+      expect(result.inPage).toBe(true);
+      expect(result.text).toContain(language === 'pt' ? 'precisa de WebGL2' : 'needs WebGL2');
+    }
+  });
+});
