@@ -340,6 +340,7 @@ export function mat3FromQuat(out: mat3, q: ReadonlyQuat): mat3 {
       : lengthSquared > 0
         ? 2 / lengthSquared
         : 0;
+  // The products do not wait for s: they run alongside its computation.
   const xx = x * x,
     yy = y * y,
     zz = z * z;

@@ -67,6 +67,19 @@ test.describe('the quaternion vertex shader', () => {
   }
 });
 
+test('the GLSL ES 1.00 twins compile on WebGL1 and draw what the 3.00 shaders draw', async ({
+  page,
+}) => {
+  await open(page);
+  const result = (await page.evaluate(`(${harness})().webgl1Twins()`)) as ReturnType<
+    GlHarness['webgl1Twins']
+  >;
+  expect(result.webgl1).toBe(true);
+  expect(result.linked, result.log).toBe(true);
+  expect(result.covered).toBeGreaterThan(0.03);
+  expect(result.matching).toBeGreaterThan(0.999);
+});
+
 test.describe('the WebGL layer', () => {
   test('survives two context lose/restore cycles and draws again, with no console error', async ({
     page,

@@ -17,7 +17,10 @@ import {
   MeshBuilder,
   type Mesh,
 } from '../../../src/gl/geometry';
-import { createProgram } from '../../../src/gl/program';
+import { ATTRIBUTES } from '../../../src/gl/buffers';
+import { createProgram, resolveIncludes } from '../../../src/gl/program';
+import quatVertex100 from '../../../shaders/quat-rotate-100.vert?raw';
+import shadeFragment100 from '../../../shaders/shade-100.frag?raw';
 import { lookAtPerspective, MeshRenderer } from '../../../src/gl/renderer';
 import { hamilton, normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../../src/math';
 
@@ -462,6 +465,96 @@ function frameTimes(
   };
 }
 
+/**
+ * The GLSL ES 1.00 twins on a WebGL1 context: they compile, link and draw the airplane, rotated by
+ * the same quaternion, onto the same pixels as the 3.00 shaders on WebGL2.
+ */
+function webgl1Twins(size = 128) {
+  const rotation = normalizeQuat(new Float64Array(4), [0.2, -0.3, 0.4, 0.8]);
+  const mesh = createAirplane();
+  const viewProjection = camera(size, size);
+
+  const canvas1 = document.createElement('canvas');
+  canvas1.width = canvas1.height = size;
+  const gl1 = canvas1.getContext('webgl', { antialias: false, preserveDrawingBuffer: true });
+  if (!gl1) return { webgl1: false, linked: false, log: 'no WebGL1', matching: 0, covered: 0 };
+  const compile = (type: number, source: string) => {
+    const shader = gl1.createShader(type) as WebGLShader;
+    gl1.shaderSource(shader, resolveIncludes(source));
+    gl1.compileShader(shader);
+    return shader;
+  };
+  const program = gl1.createProgram() as WebGLProgram;
+  const vs = compile(gl1.VERTEX_SHADER, quatVertex100);
+  const fs = compile(gl1.FRAGMENT_SHADER, shadeFragment100);
+  gl1.attachShader(program, vs);
+  gl1.attachShader(program, fs);
+  for (const [name, location] of Object.entries(ATTRIBUTES))
+    gl1.bindAttribLocation(program, location, name);
+  gl1.linkProgram(program);
+  const linked = gl1.getProgramParameter(program, gl1.LINK_STATUS) as boolean;
+  const log = [gl1.getShaderInfoLog(vs), gl1.getShaderInfoLog(fs), gl1.getProgramInfoLog(program)]
+    .join('')
+    .trim();
+  if (!linked) return { webgl1: true, linked, log, matching: 0, covered: 0 };
+  gl1.useProgram(program);
+  for (const [name, data] of [
+    ['a_position', mesh.positions],
+    ['a_normal', mesh.normals],
+    ['a_color', mesh.colors],
+  ] as const) {
+    const buffer = gl1.createBuffer();
+    gl1.bindBuffer(gl1.ARRAY_BUFFER, buffer);
+    gl1.bufferData(gl1.ARRAY_BUFFER, data, gl1.STATIC_DRAW);
+    const location = ATTRIBUTES[name];
+    gl1.enableVertexAttribArray(location);
+    gl1.vertexAttribPointer(location, 3, gl1.FLOAT, false, 0, 0);
+  }
+  const indices = gl1.createBuffer();
+  gl1.bindBuffer(gl1.ELEMENT_ARRAY_BUFFER, indices);
+  gl1.bufferData(gl1.ELEMENT_ARRAY_BUFFER, mesh.indices, gl1.STATIC_DRAW);
+  const uniform = (name: string) => gl1.getUniformLocation(program, name);
+  gl1.uniform4fv(uniform('u_rotation'), Float32Array.from(rotation));
+  gl1.uniform3f(uniform('u_translation'), 0, 0, 0);
+  gl1.uniform1f(uniform('u_scale'), 1.2);
+  gl1.uniformMatrix4fv(uniform('u_viewProjection'), false, viewProjection);
+  gl1.uniform3f(uniform('u_lightDirection'), 0, 0, 1);
+  gl1.uniform1f(uniform('u_ambient'), 1);
+  gl1.viewport(0, 0, size, size);
+  gl1.enable(gl1.DEPTH_TEST);
+  gl1.enable(gl1.CULL_FACE);
+  gl1.clearColor(...CLEAR, 1);
+  gl1.clear(gl1.COLOR_BUFFER_BIT | gl1.DEPTH_BUFFER_BIT);
+  gl1.drawElements(gl1.TRIANGLES, mesh.indices.length, gl1.UNSIGNED_SHORT, 0);
+  const a = new Uint8Array(size * size * 4);
+  gl1.readPixels(0, 0, size, size, gl1.RGBA, gl1.UNSIGNED_BYTE, a);
+
+  const gl2 = offscreen(size, size);
+  const renderer = new MeshRenderer(gl2);
+  gl2.clearColor(...CLEAR, 1);
+  gl2.clear(gl2.COLOR_BUFFER_BIT | gl2.DEPTH_BUFFER_BIT);
+  renderer.begin(viewProjection, { ambient: 1, direction: [0, 0, 1] });
+  renderer.draw(createGpuMesh(gl2, mesh), rotation, [0, 0, 0], 1.2);
+  const b = readPixels(gl2);
+  let matching = 0,
+    covered = 0;
+  for (let p = 0; p < a.length; p += 4) {
+    let difference = 0;
+    for (let c = 0; c < 3; c++)
+      difference = Math.max(difference, Math.abs((a[p + c] as number) - (b[p + c] as number)));
+    if (difference <= 1) matching++;
+    if (Math.abs((a[p] as number) - Math.round(CLEAR[0] * 255)) > 2) covered++;
+  }
+  return {
+    webgl1: true,
+    linked,
+    log,
+    matching: matching / (size * size),
+    covered: covered / (size * size),
+    error: gl1.getError(),
+  };
+}
+
 /** 5. What a student sees for a shader with a syntax error. */
 function brokenShader(): string {
   const gl = offscreen(1, 1);
@@ -507,6 +600,7 @@ const harness = {
   noWebGL,
   gallery,
   frameTimes,
+  webgl1Twins,
   scene: undefined as ReturnType<typeof startScene> | undefined,
   /** Starts the frame-loop scene on the visible canvas; drive it through `glHarness.scene`. */
   startScene() {
