@@ -240,6 +240,16 @@ const loops: [string, Loop][] = [
     },
   ],
   [
+    // The same call with a small-integer exponent (a Smi, never boxed): tells the function's own
+    // allocation apart from V8 boxing a double argument for a call it did not inline.
+    '(control) quatPow with t = 2',
+    (n) => {
+      let acc = 0;
+      for (let i = 0; i < n; i++) acc += quatPow(outQuat, qa(i), 2)[0] as number;
+      return acc;
+    },
+  ],
+  [
     'canonical',
     (n) => {
       let acc = 0;

@@ -88,7 +88,7 @@ if (existsSync(allocationsPath)) {
   }
   console.log(
     allocating.length
-      ? `\n${allocating.length} of ${allocations.rows.length - 2} out-first functions allocate.`
+      ? `\n${allocating.length} of ${allocations.rows.filter((row) => !row.name.startsWith('(')).length} out-first functions allocate.`
       : '\nNo out-first function allocates.',
   );
   failures += allocating.length;
