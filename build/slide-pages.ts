@@ -9,6 +9,7 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
 import { parts, slidePath, slides, type Slide } from '../src/slides/manifest.ts';
+import { parseSlideText } from './slide-text.ts';
 
 const TEMPLATE = resolve(import.meta.dirname, 'slide.html');
 const TOC_MARKER = '<!-- table-of-contents -->';
@@ -18,11 +19,49 @@ export function escapeHtml(text: string): string {
   return text.replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
 }
 
-function slidePage(slide: Slide, index: number): string {
+/** Both languages of a text; CSS shows the one `<html lang>` names (see site.css). */
+export function bilingual(text: { pt: string; en: string }, html = false): string {
+  const pt = html ? text.pt : escapeHtml(text.pt);
+  const en = html ? text.en : escapeHtml(text.en);
+  return `<span data-lang="pt">${pt}</span><span data-lang="en" lang="en">${en}</span>`;
+}
+
+/** The same for block content (the slide's prose). */
+function bilingualBlock(text: { pt: string; en: string }): string {
+  return `<div data-lang="pt">${text.pt}</div><div data-lang="en" lang="en">${text.en}</div>`;
+}
+
+function slidePage(root: string, slide: Slide, index: number): string {
+  const part = parts.find((p) => p.id === slide.part);
+  const textFile = resolve(root, 'src/slides', slide.slug, 'text.md');
+  const text = parseSlideText(readFileSync(textFile, 'utf8'), textFile);
+  const previous = slides[index - 1];
+  const next = slides[index + 1];
+  const link = (target: Slide, rel: 'prev' | 'next', label: { pt: string; en: string }) =>
+    `<a rel="${rel}" href="../${target.slug}/"><span class="nav-direction">${bilingual(label)}</span>` +
+    `<span class="nav-title">${bilingual(target.title)}</span></a>`;
+  const nav = [
+    previous ? link(previous, 'prev', { pt: '← Anterior', en: '← Previous' }) : '<span></span>',
+    next ? link(next, 'next', { pt: 'Próximo →', en: 'Next →' }) : '<span></span>',
+  ].join('');
+  const where = bilingual({
+    pt: `${part?.title.pt ?? ''} · Slide ${index + 1} de ${slides.length}`,
+    en: `${part?.title.en ?? ''} · Slide ${index + 1} of ${slides.length}`,
+  });
   return readFileSync(TEMPLATE, 'utf8')
     .replaceAll('%SLUG%', slide.slug)
     .replaceAll('%NUMBER%', String(index + 1))
-    .replaceAll('%TITLE_PT%', escapeHtml(slide.title.pt));
+    .replaceAll('%TOTAL%', String(slides.length))
+    .replaceAll('%FIRST%', `../${slides[0]?.slug ?? slide.slug}/`)
+    .replaceAll('%LAST%', `../${slides[slides.length - 1]?.slug ?? slide.slug}/`)
+    .replaceAll('%TITLE_TEXT_PT%', escapeHtml(slide.title.pt))
+    .replaceAll('%TITLE_TEXT_EN%', escapeHtml(slide.title.en))
+    .replaceAll('%DESCRIPTION%', escapeHtml(slide.summary.pt))
+    .replaceAll('%TITLE%', bilingual(slide.title))
+    .replaceAll('%WHERE%', where)
+    .replaceAll('%NAV_LABEL%', 'Slides')
+    .replaceAll('%NAV%', nav)
+    .replaceAll('%TEXT%', bilingualBlock(text));
 }
 
 /** The table of contents: each part with its summary and its slides, numbered in lesson order. */
@@ -33,12 +72,13 @@ export function tableOfContents(): string {
       .filter(({ slide }) => slide.part === part.id)
       .map(
         ({ slide, number }) =>
-          `<li value="${number}"><a href="./${slidePath(slide.slug)}">${escapeHtml(slide.title.pt)}</a></li>`,
+          `<li value="${number}"><a href="./${slidePath(slide.slug)}">${bilingual(slide.title)}</a>` +
+          `<span class="toc-summary">${bilingual(slide.summary)}</span></li>`,
       );
     const list = rows.length > 0 ? `\n      <ol class="toc-slides">${rows.join('')}</ol>` : '';
     return `<li class="toc-part">
-      <h3>${escapeHtml(part.title.pt)}</h3>
-      <p>${escapeHtml(part.summary.pt)}</p>${list}
+      <h3>${bilingual(part.title)}</h3>
+      <p>${bilingual(part.summary)}</p>${list}
     </li>`;
   });
   return `<ol class="toc">\n    ${items.join('\n    ')}\n  </ol>`;
@@ -51,7 +91,7 @@ export function slidePages(root: string): Plugin {
   function pageFor(index: number): string {
     const slide = slides[index];
     if (!slide) throw new Error(`no slide at index ${index}`);
-    return slidePage(slide, index);
+    return slidePage(root, slide, index);
   }
 
   return {

@@ -66,9 +66,10 @@ export function formatShaderError(
   if (!source) return `${heading}\n${log.trim()}`;
   const byLine = new Map<number, string[]>();
   const unplaced: string[] = [];
+  const lineCount = source.split('\n').length;
   for (const entry of log.split('\n').filter((l) => l.trim() !== '')) {
     const [line] = errorLines(entry);
-    if (line === undefined) unplaced.push(entry.trim());
+    if (line === undefined || line > lineCount) unplaced.push(entry.trim());
     else byLine.set(line, [...(byLine.get(line) ?? []), entry.trim()]);
   }
   const width = String(source.split('\n').length).length;
@@ -99,22 +100,29 @@ export interface ProgramSources {
 export function createProgram(gl: WebGL2RenderingContext, sources: ProgramSources): WebGLProgram {
   const vertexSource = resolveIncludes(sources.vertex);
   const fragmentSource = resolveIncludes(sources.fragment);
-  const vertex = compile(gl, gl.VERTEX_SHADER, vertexSource);
-  const fragment = compile(gl, gl.FRAGMENT_SHADER, fragmentSource);
   const program = gl.createProgram();
-  gl.attachShader(program, vertex);
-  gl.attachShader(program, fragment);
-  // The same locations in every program, so one vertex array serves them all.
-  for (const [name, location] of Object.entries(ATTRIBUTES)) {
-    gl.bindAttribLocation(program, location, name);
-  }
-  if (sources.feedbackVaryings?.length) {
-    gl.transformFeedbackVaryings(program, [...sources.feedbackVaryings], gl.INTERLEAVED_ATTRIBS);
-  }
-  gl.linkProgram(program);
-  const linked = gl.getProgramParameter(program, gl.LINK_STATUS) as boolean;
+  let vertex: WebGLShader | null = null;
+  let fragment: WebGLShader | null = null;
+  let linked = false;
   try {
+    vertex = compile(gl, gl.VERTEX_SHADER, vertexSource);
+    fragment = compile(gl, gl.FRAGMENT_SHADER, fragmentSource);
+    gl.attachShader(program, vertex);
+    gl.attachShader(program, fragment);
+    // The same locations in every program, so one vertex array serves them all.
+    for (const [name, location] of Object.entries(ATTRIBUTES)) {
+      gl.bindAttribLocation(program, location, name);
+    }
+    if (sources.feedbackVaryings?.length) {
+      gl.transformFeedbackVaryings(program, [...sources.feedbackVaryings], gl.INTERLEAVED_ATTRIBS);
+    }
+    gl.linkProgram(program);
+    linked = gl.getProgramParameter(program, gl.LINK_STATUS) === true;
     if (linked) return program;
+    // A lost context answers null to every query: say so, not "failed to compile".
+    if (gl.isContextLost()) {
+      throw new ShaderError(sources.name, 'link', 'The WebGL context was lost.', '', []);
+    }
     for (const [shader, stage, source] of [
       [vertex, 'vertex', vertexSource],
       [fragment, 'fragment', fragmentSource],
@@ -124,16 +132,14 @@ export function createProgram(gl: WebGL2RenderingContext, sources: ProgramSource
         throw new ShaderError(sources.name, stage, log, source, errorLines(log));
       }
     }
-    if (gl.isContextLost()) {
-      throw new ShaderError(sources.name, 'link', 'The WebGL context was lost.', '', []);
-    }
     const log = gl.getProgramInfoLog(program) ?? '';
     throw new ShaderError(sources.name, 'link', log, '', []);
   } finally {
-    gl.detachShader(program, vertex);
-    gl.detachShader(program, fragment);
-    gl.deleteShader(vertex);
-    gl.deleteShader(fragment);
+    for (const shader of [vertex, fragment]) {
+      if (!shader) continue;
+      if (linked) gl.detachShader(program, shader);
+      gl.deleteShader(shader);
+    }
     if (!linked) gl.deleteProgram(program);
   }
 }

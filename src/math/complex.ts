@@ -30,7 +30,8 @@ export function complexAbs(z: ReadonlyVec2): number {
 
 /** The argument (angle) of z in (−π, π]; 0 for z = 0. */
 export function complexArg(z: ReadonlyVec2): number {
-  return Math.atan2(z[1], z[0]);
+  // + 0 turns −0 into 0, so the result is in (−π, π] as promised (atan2(−0, −1) is −π).
+  return Math.atan2(z[1] + 0, z[0]);
 }
 
 /** r e^{iφ} = r cos φ + i r sin φ (Euler's formula). */

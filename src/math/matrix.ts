@@ -37,6 +37,7 @@ export function determinant(m: ReadonlyMat3): number {
 const k = new Float64Array(16);
 const vectors = new Float64Array(16);
 const best: quat = new Float64Array(4);
+const IDENTITY: quat = Float64Array.of(0, 0, 0, 1);
 
 /**
  * The rotation nearest to m in the Frobenius norm (the rotation R maximizing trace(Rᵀm)), for any
@@ -66,6 +67,12 @@ export function reorthonormalize(out: mat3, m: ReadonlyMat3): mat3 {
   k[10] = m22 - m00 - m11;
   k[11] = k[14] = m10 - m01;
   k[15] = m00 + m11 + m22;
+  // Scale K to entries of order 1: eigenvectors do not change, and the stopping test below is then
+  // right for matrices of any size (a matrix scaled by 1e-16 would otherwise stop at once).
+  let largest = 0;
+  for (let i = 0; i < 16; i++) largest = Math.max(largest, Math.abs(k[i] as number));
+  if (!(largest > 0) || !Number.isFinite(largest)) return mat3FromQuat(out, IDENTITY);
+  for (let i = 0; i < 16; i++) k[i] = (k[i] as number) / largest;
   jacobiEigen(k, vectors);
   let index = 3;
   for (let i = 0; i < 4; i++) if ((k[i * 5] as number) > (k[index * 5] as number)) index = i;

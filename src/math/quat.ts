@@ -104,12 +104,13 @@ export function conjugate(out: quat, q: ReadonlyQuat): quat {
  * @throws RangeError for the zero quaternion, which has no inverse.
  */
 export function inverse(out: quat, q: ReadonlyQuat): quat {
-  const lengthSquared = dot4(q, q);
-  if (!(lengthSquared > 0)) throw new RangeError('The zero quaternion has no inverse.');
-  out[0] = -q[0] / lengthSquared;
-  out[1] = -q[1] / lengthSquared;
-  out[2] = -q[2] / lengthSquared;
-  out[3] = q[3] / lengthSquared;
+  const length = quatLength(q);
+  if (!(length > 0)) throw new RangeError('The zero quaternion has no inverse.');
+  // q⁻¹ = (q*/|q|)/|q|: two divisions by |q| stay in range where one by |q|² would not.
+  out[0] = -q[0] / length / length;
+  out[1] = -q[1] / length / length;
+  out[2] = -q[2] / length / length;
+  out[3] = q[3] / length / length;
   return out;
 }
 
@@ -326,11 +327,20 @@ export function rotationVectorFromQuat(out: vec3, q: ReadonlyQuat): vec3 {
  * Standard formula R = I + 2w[u]× + 2[u]×², written out entry by entry.
  */
 export function mat3FromQuat(out: mat3, q: ReadonlyQuat): mat3 {
-  const x = q[0],
+  let x = q[0],
     y = q[1],
     z = q[2],
     w = q[3];
-  const lengthSquared = x * x + y * y + z * z + w * w;
+  let lengthSquared = x * x + y * y + z * z + w * w;
+  if (!(lengthSquared > 1e-290 && lengthSquared < 1e290) && lengthSquared !== 0) {
+    // |q|² would underflow or overflow: normalize first (exact at any scale).
+    normalizeQuat(scratchA, q);
+    x = scratchA[0];
+    y = scratchA[1];
+    z = scratchA[2];
+    w = scratchA[3];
+    lengthSquared = 1;
+  }
   // s = 2/|q|². Near |q| = 1, 1/L = 2 − L to within (1 − L)² (below rounding when |1 − L| < 1e-8),
   // which spares the division for the unit quaternions the lesson passes in.
   const near = lengthSquared - 1;
@@ -416,10 +426,11 @@ export function quatFromMat3(out: quat, m: ReadonlyMat3): quat {
   }
   // Unit, with w ≥ 0 (w can only come out negative in the last three branches). A matrix with NaN
   // or infinite entries gives the identity, through normalizeQuat.
-  // A rotation gives |q| = 1 up to rounding, which one Newton step, q(3 − |q|²)/2, removes without
-  // a square root; anything further from unit (a drifted matrix) is normalized in full.
+  // A rotation gives |q| = 1 up to rounding; one Newton step, q(3 − |q|²)/2, takes a deviation d to
+  // about 3d²/8 without a square root (below 1e-16 for d < 1e-8). Anything further from unit (a
+  // drifted matrix) is normalized in full.
   const deviation = x * x + y * y + z * z + w * w - 1;
-  if (deviation > -1e-6 && deviation < 1e-6) {
+  if (deviation > -1e-8 && deviation < 1e-8) {
     const k = w < 0 ? (deviation - 2) * 0.5 : (2 - deviation) * 0.5;
     out[0] = x * k;
     out[1] = y * k;

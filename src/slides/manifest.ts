@@ -2,8 +2,9 @@
  * The one list of the lesson's slides. It feeds the build's page entries (vite.config.ts), the
  * table of contents on the title page, the previous/next navigation and the end-to-end page list.
  *
- * Adding a slide: create `src/slides/<slug>/main.ts` (the demo's entry) and add a row here. The
- * slugs and titles come from `CURRICULUM.md`; the order of rows is the order of the lesson.
+ * Adding a slide: create `src/slides/<slug>/main.ts` (the demo's entry) and
+ * `src/slides/<slug>/text.md` (its prose in both languages), and add a row here. The slugs and
+ * titles come from `CURRICULUM.md`; the order of rows is the order of the lesson.
  */
 
 /** A string in both of the site's languages. */
@@ -26,6 +27,8 @@ export interface Slide {
   readonly slug: string;
   readonly part: PartId;
   readonly title: Bilingual;
+  /** One line for the table of contents and the page's description. */
+  readonly summary: Bilingual;
 }
 
 export const parts: readonly Part[] = [
@@ -65,7 +68,26 @@ export const parts: readonly Part[] = [
 ];
 
 /** The slides built so far, in lesson order. */
-export const slides: readonly Slide[] = [];
+export const slides: readonly Slide[] = [
+  {
+    slug: 'rotations',
+    part: 'matrices-and-euler',
+    title: { pt: 'Rotações', en: 'Rotations' },
+    summary: {
+      pt: 'Para que servem: animar objetos e câmeras, mover modelos articulados, orientar corpos rígidos.',
+      en: 'What they are for: animating objects and cameras, posing articulated models, orienting rigid bodies.',
+    },
+  },
+  {
+    slug: 'representations',
+    part: 'matrices-and-euler',
+    title: { pt: 'Representando orientações', en: 'Representing orientations' },
+    summary: {
+      pt: 'Uma orientação em quatro formas: ângulos de Euler, eixo–ângulo, matriz 3×3 e quatérnio.',
+      en: 'One orientation in four forms: Euler angles, axis–angle, a 3×3 matrix and a quaternion.',
+    },
+  },
+];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */
 export function slidePath(slug: string): string {

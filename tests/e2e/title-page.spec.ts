@@ -7,12 +7,16 @@ test.describe('title page', () => {
     const problems = watchConsole(page);
     await page.goto('./');
     await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
-    await expect(page.getByRole('heading', { level: 1 })).toHaveText('Rotações e quatérnios');
+    await expect(page.locator('h1 [data-lang="pt"]')).toHaveText('Rotações e quatérnios');
+    await expect(page.locator('h1 [data-lang="en"]')).toBeHidden();
     await expect(page.locator('.toc-part')).toHaveCount(parts.length);
     for (const part of parts) {
       await expect(page.getByRole('heading', { name: part.title.pt })).toBeVisible();
     }
     await expect(page.locator('.toc-slides a')).toHaveCount(slides.length);
+    for (const slide of slides) {
+      await expect(page.getByRole('link', { name: slide.title.pt, exact: true })).toBeVisible();
+    }
     await expect(page.locator('.credits')).toContainText('Marcel P. Jackowski');
     // The stylesheet really applied (a broken asset path would leave the browser's defaults).
     const cardBorder = await page
@@ -20,6 +24,23 @@ test.describe('title page', () => {
       .first()
       .evaluate((el) => getComputedStyle(el).borderTopStyle);
     expect(cardBorder).toBe('solid');
+    expect(problems).toEqual([]);
+  });
+
+  test('switches to English, and is remembered', async ({ page }) => {
+    const problems = watchConsole(page);
+    await page.goto('./?lang=en');
+    await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+    await expect(page.locator('h1 [data-lang="en"]')).toHaveText('Rotations and quaternions');
+    await expect(page).toHaveTitle('Rotations and quaternions — an interactive lesson');
+    expect(await page.locator('main').innerText()).not.toContain('Conteúdo');
+    for (const part of parts) {
+      await expect(page.getByRole('heading', { name: part.title.en })).toBeVisible();
+    }
+    await page.getByRole('button', { name: 'PT', exact: true }).click();
+    await expect(page.locator('h1 [data-lang="pt"]')).toBeVisible();
+    await page.goto('./');
+    await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
     expect(problems).toEqual([]);
   });
 

@@ -1,0 +1,88 @@
+/**
+ * `<rotation-demo slide="gimbal-lock" lang="en">`: one demo of the lesson in any course page, from a
+ * single ES module (dist/rotation-demo.js). It opens the slide's embed view (`?embed=1`) in an
+ * iframe next to this module, so the demo keeps its own styles, WebGL context and URL state, and
+ * grows to the height the demo reports.
+ *
+ * Attributes: `slide` (a slug of the lesson, required), `lang` (pt or en), `units` (deg or rad),
+ * `height` (CSS length before the demo reports its own; default 560px), and any of the slide's own
+ * state keys as `data-*` attributes (e.g. `data-j1="45"`).
+ */
+const SLUG = /^[a-z0-9]+(-[a-z0-9]+)*$/;
+
+export class RotationDemo extends HTMLElement {
+  static observedAttributes = ['slide', 'lang', 'units', 'height'];
+  private frame: HTMLIFrameElement | null = null;
+  private readonly onMessage = (event: MessageEvent) => {
+    if (!this.frame || event.source !== this.frame.contentWindow) return;
+    const data = event.data as { type?: unknown; height?: unknown } | null;
+    if (
+      data?.type === 'rotation-demo:height' &&
+      typeof data.height === 'number' &&
+      data.height > 0
+    ) {
+      this.frame.style.height = `${Math.min(Math.ceil(data.height), 4000)}px`;
+    }
+  };
+
+  connectedCallback(): void {
+    window.addEventListener('message', this.onMessage);
+    this.render();
+  }
+
+  disconnectedCallback(): void {
+    window.removeEventListener('message', this.onMessage);
+    this.frame?.remove();
+    this.frame = null;
+  }
+
+  attributeChangedCallback(): void {
+    if (this.isConnected) this.render();
+  }
+
+  /** The address of the embedded slide, or null (with the reason) for a bad `slide`. */
+  source(): { url: string } | { error: string } {
+    const slug = (this.getAttribute('slide') ?? '').trim();
+    if (!SLUG.test(slug)) {
+      return {
+        error: `rotation-demo: the slide attribute must be a lesson slug such as "gimbal-lock" (got "${slug}").`,
+      };
+    }
+    const url = new URL(`slides/${slug}/`, new URL('./', import.meta.url));
+    url.searchParams.set('embed', '1');
+    const lang = this.getAttribute('lang');
+    if (lang === 'pt' || lang === 'en') url.searchParams.set('lang', lang);
+    const units = this.getAttribute('units');
+    if (units === 'deg' || units === 'rad') url.searchParams.set('units', units);
+    for (const [key, value] of Object.entries(this.dataset)) {
+      if (value !== undefined && /^[a-z][a-z0-9]*$/i.test(key)) url.searchParams.set(key, value);
+    }
+    return { url: url.href };
+  }
+
+  private render(): void {
+    const source = this.source();
+    if ('error' in source) {
+      const message = document.createElement('p');
+      message.setAttribute('role', 'alert');
+      message.textContent = source.error;
+      this.replaceChildren(message);
+      this.frame = null;
+      return;
+    }
+    if (!this.frame) {
+      this.frame = document.createElement('iframe');
+      this.frame.loading = 'lazy';
+      this.frame.allow = 'fullscreen';
+      this.frame.style.border = '0';
+      this.frame.style.width = '100%';
+      this.frame.style.display = 'block';
+      this.replaceChildren(this.frame);
+    }
+    this.frame.title = this.getAttribute('title') ?? `Rotation demo: ${this.getAttribute('slide')}`;
+    this.frame.style.height = this.getAttribute('height') ?? '560px';
+    if (this.frame.src !== source.url) this.frame.src = source.url;
+  }
+}
+
+if (!customElements.get('rotation-demo')) customElements.define('rotation-demo', RotationDemo);

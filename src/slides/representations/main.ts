@@ -1,0 +1,534 @@
+/**
+ * Slide 2, "Representando orientações": one orientation shown at once as Euler angles (any of the 24
+ * conventions), axis–angle, a rotation matrix and a quaternion (in either component order). Every
+ * field is editable, and the others follow; a paste box reads 3, 4, 9 or 16 numbers.
+ */
+import 'katex/dist/katex.min.css';
+import type { quat } from 'gl-matrix';
+import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { createAirplane, createAxes } from '../../gl/geometry';
+import { MeshRenderer } from '../../gl/renderer';
+import {
+  axisAngleFromQuat,
+  canonical,
+  determinant,
+  EULER_SEQUENCES,
+  eulerFromQuat,
+  gimbalLockDistance,
+  mat3FromQuat,
+  normalizeQuat,
+  orthogonalityError,
+  quatFromAxisAngle,
+  quatFromEuler,
+  quatFromMat3,
+  reorthonormalize,
+  type EulerSequence,
+} from '../../math';
+import { bindUrlState } from '../../ui/demo-state';
+import { h, uid } from '../../ui/dom';
+import {
+  formatAngle,
+  formatNumber,
+  parseTypedNumber,
+  radiansToUnits,
+  unitsToRadians,
+} from '../../ui/format';
+import { heading } from '../../ui/localized';
+import { getUnits, onPreferencesChange } from '../../ui/preferences';
+import { parseRotationText } from '../../ui/paste-parse';
+import { mountSlide } from '../../ui/shell';
+import { createStage } from '../../ui/stage';
+import { t, type Bilingual } from '../../ui/strings';
+import { choice, defineState, quaternion } from '../../ui/url-state';
+import { Choice } from '../../ui/widgets/controls';
+import { MatrixReadout } from '../../ui/widgets/readouts';
+
+type QuatOrder = 'wxyz' | 'xyzw';
+
+const STATE = defineState({
+  q: quaternion({ default: [0.1830127, 0.3415064, 0.1830127, 0.9034532] }),
+  seq: choice(EULER_SEQUENCES, 'ZYX'),
+  order: choice(['wxyz', 'xyzw'] as const, 'wxyz'),
+});
+
+/** A row of number fields with one shared error line. */
+class NumberFields {
+  readonly element: HTMLElement;
+  readonly inputs: HTMLInputElement[];
+  private readonly error: HTMLElement;
+  private errorText: Bilingual | null = null;
+
+  constructor(labels: readonly string[], className: string, onCommit: () => void) {
+    const errorId = uid('fields-error');
+    this.error = h('p', { className: 'field-error', id: errorId, role: 'alert' });
+    this.inputs = labels.map((label) =>
+      h('input', {
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        'aria-label': label,
+        'aria-describedby': errorId,
+        className: 'number-field',
+      }),
+    );
+    for (const input of this.inputs) {
+      input.addEventListener('change', onCommit);
+      input.addEventListener('keydown', (event) => {
+        if (event.key === 'Enter') onCommit();
+      });
+    }
+    this.element = h(
+      'div',
+      { className: `number-fields ${className}` },
+      ...labels.map((label, i) =>
+        h(
+          'label',
+          { className: 'number-label' },
+          h('span', {}, label),
+          this.inputs[i] as HTMLInputElement,
+        ),
+      ),
+    );
+    this.element.append(this.error);
+    onPreferencesChange(() => this.renderError());
+  }
+
+  /** The typed numbers, or null (and the bad fields marked) when one is not a number. */
+  read(): number[] | null {
+    const values = this.inputs.map((input) => parseTypedNumber(input.value));
+    let ok = true;
+    values.forEach((value, i) => {
+      const bad = !Number.isFinite(value);
+      this.inputs[i]?.toggleAttribute('aria-invalid', bad);
+      if (bad) ok = false;
+    });
+    if (!ok)
+      this.fail({
+        pt: 'Cada campo precisa de um número (como 0,5 ou −12).',
+        en: 'Each field needs a number (such as 0.5 or −12).',
+      });
+    return ok ? values : null;
+  }
+
+  write(values: readonly number[], digits: number): void {
+    values.forEach((value, i) => {
+      const input = this.inputs[i];
+      if (input && document.activeElement !== input) input.value = formatNumber(value, digits);
+      input?.removeAttribute('aria-invalid');
+    });
+  }
+
+  fail(message: Bilingual | null, mark = false): void {
+    this.errorText = message;
+    if (mark) for (const input of this.inputs) input.setAttribute('aria-invalid', 'true');
+    this.renderError();
+  }
+
+  private renderError(): void {
+    this.error.textContent = this.errorText ? t(this.errorText) : '';
+    this.error.hidden = !this.errorText;
+  }
+}
+
+mountSlide((context) => {
+  const url = bindUrlState(STATE, context);
+  const values = url.values;
+  const orientation: quat = canonical(
+    new Float64Array(4),
+    normalizeQuat(new Float64Array(4), values.q),
+  );
+
+  let renderer: MeshRenderer | undefined;
+  let plane: GpuMesh | undefined;
+  let axes: GpuMesh | undefined;
+  const stage = createStage(
+    context.stage,
+    {
+      pt: 'Um avião na orientação descrita pelos campos ao lado.',
+      en: 'An airplane in the orientation the fields describe.',
+    },
+    {
+      setup(gl) {
+        renderer = new MeshRenderer(gl);
+        plane = createGpuMesh(gl, createAirplane());
+        axes = createGpuMesh(gl, createAxes(1.6));
+      },
+      draw(gl, _frame, viewProjection) {
+        gl.clearColor(0.97, 0.965, 0.95, 1);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        if (!renderer || !plane || !axes) return;
+        renderer.begin(viewProjection);
+        renderer.draw(axes);
+        renderer.draw(plane, orientation, [0, 0, 0], 1.1);
+      },
+      teardown() {
+        renderer?.dispose();
+        plane?.dispose();
+        axes?.dispose();
+      },
+    },
+    {
+      azimuth: (-50 * Math.PI) / 180,
+      elevation: (22 * Math.PI) / 180,
+      distance: 7,
+      target: [0, 0, 0],
+    },
+  );
+
+  // Euler angles.
+  const sequence = new Choice<EulerSequence>(
+    { pt: 'Convenção', en: 'Convention' },
+    EULER_SEQUENCES.map((seq) => ({
+      value: seq,
+      label: {
+        pt: `${seq} (${seq === seq.toUpperCase() ? 'intrínseca' : 'extrínseca'})`,
+        en: `${seq} (${seq === seq.toUpperCase() ? 'intrinsic' : 'extrinsic'})`,
+      },
+    })),
+    values.seq,
+    (seq) => {
+      values.seq = seq;
+      url.save();
+      render();
+    },
+  );
+  const euler = new NumberFields(['α', 'β', 'γ'], 'euler-fields', () => {
+    const read = euler.read();
+    if (!read) return;
+    quatFromEuler(
+      orientation,
+      read.map((v) => unitsToRadians(v)),
+      values.seq,
+    );
+    commit(euler);
+  });
+  const lockNote = h('p', { className: 'lock-note', role: 'status' });
+
+  // Axis–angle.
+  const axis = new NumberFields(['x', 'y', 'z'], 'axis-fields', () => commitAxisAngle());
+  const angle = new NumberFields(['θ'], 'angle-field', () => commitAxisAngle());
+  function commitAxisAngle(): void {
+    const a = axis.read();
+    const theta = angle.read();
+    if (!a || !theta) return;
+    if (Math.hypot(a[0] as number, a[1] as number, a[2] as number) === 0) {
+      axis.fail(
+        { pt: 'O eixo não pode ser o vetor nulo.', en: 'The axis cannot be the zero vector.' },
+        true,
+      );
+      return;
+    }
+    quatFromAxisAngle(orientation, a, unitsToRadians(theta[0] as number));
+    commit(axis);
+  }
+
+  // Matrix.
+  const matrix = new NumberFields(
+    ['r11', 'r12', 'r13', 'r21', 'r22', 'r23', 'r31', 'r32', 'r33'],
+    'matrix-fields',
+    () => {
+      const rows = matrix.read();
+      if (!rows) return;
+      const m = rowsToColumnMajor(rows);
+      const error = orthogonalityError(m);
+      const det = determinant(m);
+      if (error > 1e-4 || Math.abs(det - 1) > 1e-4) {
+        pendingMatrix = m;
+        nearest.hidden = false;
+        matrix.fail(
+          {
+            pt: `Não é uma rotação: ‖R Rᵀ − I‖ = ${formatNumber(error, 4, 'pt')}, det R = ${formatNumber(det, 4, 'pt')}. Os outros campos continuam na última rotação válida.`,
+            en: `Not a rotation: ‖R Rᵀ − I‖ = ${formatNumber(error, 4, 'en')}, det R = ${formatNumber(det, 4, 'en')}. The other fields keep the last valid rotation.`,
+          },
+          true,
+        );
+        return;
+      }
+      quatFromMat3(orientation, m);
+      commit(matrix);
+    },
+  );
+  let pendingMatrix: Float64Array | null = null;
+  const nearest = h('button', { type: 'button', className: 'nearest', hidden: true });
+  nearest.addEventListener('click', () => {
+    if (!pendingMatrix) return;
+    quatFromMat3(orientation, reorthonormalize(new Float64Array(9), pendingMatrix));
+    commit(null);
+  });
+  const matrixChecks = new MatrixReadout(3, { showEntries: false });
+
+  // Quaternion, in either order.
+  const quaternionOrder = new Choice<QuatOrder>(
+    { pt: 'Ordem dos componentes', en: 'Component order' },
+    [
+      {
+        value: 'wxyz',
+        label: {
+          pt: 'q0, q1, q2, q3 (escalar primeiro, como na aula)',
+          en: 'q0, q1, q2, q3 (scalar first, as in the lecture)',
+        },
+      },
+      {
+        value: 'xyzw',
+        label: {
+          pt: 'x, y, z, w (escalar por último, gl-matrix e GLSL)',
+          en: 'x, y, z, w (scalar last, gl-matrix and GLSL)',
+        },
+      },
+    ],
+    values.order,
+    (order) => {
+      values.order = order;
+      url.save();
+      render();
+    },
+  );
+  const quaternionFields = new NumberFields(['', '', '', ''], 'quaternion-fields', () => {
+    const read = quaternionFields.read();
+    if (!read) return;
+    const q =
+      values.order === 'wxyz'
+        ? [read[1] as number, read[2] as number, read[3] as number, read[0] as number]
+        : read;
+    const length = Math.hypot(...q);
+    if (!(length > 0)) {
+      quaternionFields.fail(
+        {
+          pt: 'O quatérnio nulo não representa uma rotação.',
+          en: 'The zero quaternion is not a rotation.',
+        },
+        true,
+      );
+      return;
+    }
+    normalizeQuat(orientation, q);
+    commit(quaternionFields);
+    if (Math.abs(length - 1) > 1e-9) {
+      quaternionFields.fail({
+        pt: `|q| era ${formatNumber(length, 4, 'pt')}; foi normalizado para 1.`,
+        en: `|q| was ${formatNumber(length, 4, 'en')}; it was normalized to 1.`,
+      });
+    }
+  });
+
+  // Paste box.
+  const pasteId = uid('paste');
+  const paste = h('textarea', {
+    id: pasteId,
+    rows: 3,
+    className: 'paste-box',
+    spellcheck: 'false',
+  });
+  const pasteButton = h('button', { type: 'button' });
+  const pasteResult = h('p', { className: 'paste-result', role: 'status' });
+  let pasteMessage: Bilingual | null = null;
+  pasteButton.addEventListener('click', () => {
+    const result = parseRotationText(paste.value);
+    switch (result.kind) {
+      case 'error':
+        paste.setAttribute('aria-invalid', 'true');
+        pasteMessage = result.message;
+        break;
+      case 'euler-or-rotation-vector': {
+        paste.removeAttribute('aria-invalid');
+        const [a, b, c] = result.values as [number, number, number];
+        quatFromEuler(
+          orientation,
+          [unitsToRadians(a), unitsToRadians(b), unitsToRadians(c)],
+          values.seq,
+        );
+        pasteMessage = {
+          pt: `Li 3 números: ângulos de Euler na convenção ${values.seq}, em ${getUnits() === 'deg' ? 'graus' : 'radianos'}.`,
+          en: `Read 3 numbers: Euler angles in the ${values.seq} convention, in ${getUnits() === 'deg' ? 'degrees' : 'radians'}.`,
+        };
+        commit(null);
+        break;
+      }
+      case 'quaternion': {
+        paste.removeAttribute('aria-invalid');
+        const order: QuatOrder = result.order === 'ambiguous' ? values.order : result.order;
+        const [a, b, c, d] = result.values as [number, number, number, number];
+        const q = order === 'wxyz' ? [b, c, d, a] : [a, b, c, d];
+        if (!(Math.hypot(...q) > 0)) {
+          paste.setAttribute('aria-invalid', 'true');
+          pasteMessage = {
+            pt: 'O quatérnio nulo não representa uma rotação.',
+            en: 'The zero quaternion is not a rotation.',
+          };
+          break;
+        }
+        normalizeQuat(orientation, q);
+        pasteMessage = {
+          pt: `Li 4 números: um quatérnio na ordem ${order === 'wxyz' ? 'q0, q1, q2, q3 (escalar primeiro)' : 'x, y, z, w (escalar por último)'}${result.order === 'ambiguous' ? ', a ordem escolhida acima' : ''}.`,
+          en: `Read 4 numbers: a quaternion in the order ${order === 'wxyz' ? 'q0, q1, q2, q3 (scalar first)' : 'x, y, z, w (scalar last)'}${result.order === 'ambiguous' ? ', the order chosen above' : ''}.`,
+        };
+        commit(null);
+        break;
+      }
+      case 'matrix3':
+      case 'matrix4': {
+        const info = result.kind === 'matrix3' ? result : result.rotation;
+        const m = Float64Array.from(info.columnMajor);
+        const fixed = !info.isRotation;
+        quatFromMat3(orientation, fixed ? reorthonormalize(new Float64Array(9), m) : m);
+        paste.removeAttribute('aria-invalid');
+        pasteMessage = {
+          pt: `Li ${result.kind === 'matrix3' ? '9 números: uma matriz 3×3' : '16 números: uma matriz 4×4, da qual usei o bloco 3×3 de rotação'}${fixed ? '; ela não era uma rotação, então usei a rotação mais próxima' : ''}.`,
+          en: `Read ${result.kind === 'matrix3' ? '9 numbers: a 3×3 matrix' : '16 numbers: a 4×4 matrix, of which I used the 3×3 rotation block'}${fixed ? '; it was not a rotation, so I used the nearest rotation' : ''}.`,
+        };
+        commit(null);
+        break;
+      }
+    }
+    renderPaste();
+  });
+  function renderPaste(): void {
+    pasteButton.textContent = t({ pt: 'Ler', en: 'Read' });
+    pasteResult.textContent = pasteMessage ? t(pasteMessage) : '';
+  }
+
+  /** A new orientation from one editor: every other view follows. */
+  function commit(source: NumberFields | null): void {
+    canonical(orientation, normalizeQuat(orientation, orientation));
+    for (const fields of [euler, axis, angle, matrix, quaternionFields]) fields.fail(null);
+    nearest.hidden = true;
+    pendingMatrix = null;
+    values.q = [
+      orientation[0] as number,
+      orientation[1] as number,
+      orientation[2] as number,
+      orientation[3] as number,
+    ];
+    url.save();
+    render(source);
+    stage?.requestRender();
+  }
+
+  function render(_source: NumberFields | null = null): void {
+    const degrees = getUnits() === 'deg';
+    const angles = eulerFromQuat(new Float64Array(3), orientation, values.seq);
+    euler.write(
+      Array.from(angles, (a) => radiansToUnits(a)),
+      degrees ? 2 : 4,
+    );
+    const distance = gimbalLockDistance(angles, values.seq);
+    lockNote.textContent =
+      distance < 1e-6
+        ? t({
+            pt: 'Gimbal lock: nesta convenção só a soma (ou a diferença) do primeiro e do terceiro ângulo está definida; o terceiro foi posto em 0.',
+            en: 'Gimbal lock: in this convention only the sum (or difference) of the first and third angles is defined; the third was set to 0.',
+          })
+        : '';
+    const unitAxis = new Float64Array(3);
+    const theta = axisAngleFromQuat(unitAxis, orientation);
+    axis.write(Array.from(unitAxis), 4);
+    angle.write([radiansToUnits(theta)], degrees ? 2 : 4);
+    const m = mat3FromQuat(new Float64Array(9), orientation);
+    matrix.write(
+      [0, 1, 2].flatMap((r) => [m[r] as number, m[3 + r] as number, m[6 + r] as number]),
+      4,
+    );
+    matrixChecks.set(m);
+    const [x, y, z, w] = [
+      orientation[0] as number,
+      orientation[1] as number,
+      orientation[2] as number,
+      orientation[3] as number,
+    ];
+    const shown = values.order === 'wxyz' ? [w, x, y, z] : [x, y, z, w];
+    const names = values.order === 'wxyz' ? ['q0', 'q1', 'q2', 'q3'] : ['x', 'y', 'z', 'w'];
+    quaternionFields.inputs.forEach((input, i) => {
+      input.setAttribute('aria-label', names[i] ?? '');
+      const label = input.parentElement?.querySelector('span');
+      if (label) label.textContent = names[i] ?? '';
+    });
+    quaternionFields.write(shown, 4);
+    nearest.textContent = t({ pt: 'Usar a rotação mais próxima', en: 'Use the nearest rotation' });
+    renderPaste();
+    context.announce(
+      t(
+        {
+          pt: 'Rotação de {angle} em torno de ({x}; {y}; {z})',
+          en: 'Rotation by {angle} about ({x}, {y}, {z})',
+        },
+        {
+          angle: formatAngle(theta),
+          x: formatNumber(unitAxis[0] as number, 3),
+          y: formatNumber(unitAxis[1] as number, 3),
+          z: formatNumber(unitAxis[2] as number, 3),
+        },
+      ),
+    );
+  }
+
+  const section = (title: Bilingual, ...children: (Node | null)[]) =>
+    h(
+      'section',
+      { className: 'representation' },
+      heading(title),
+      ...children.filter((c): c is Node => c !== null),
+    );
+  const angleUnitsNote = h('p', { className: 'units-note' });
+  const renderUnitsNote = () =>
+    (angleUnitsNote.textContent = t(
+      { pt: 'Ângulos em {units}.', en: 'Angles in {units}.' },
+      { units: getUnits() === 'deg' ? t('degrees') : t('radians') },
+    ));
+  renderUnitsNote();
+  const pasteLabel = h('label', { for: pasteId });
+  const renderPasteLabel = () =>
+    (pasteLabel.textContent = t({
+      pt: 'Colar números (3 ângulos de Euler, 4 de um quatérnio, 9 de uma matriz 3×3 ou 16 de uma 4×4):',
+      en: 'Paste numbers (3 Euler angles, 4 quaternion components, 9 of a 3×3 matrix or 16 of a 4×4):',
+    }));
+  renderPasteLabel();
+  const unsubscribe = onPreferencesChange(() => {
+    renderUnitsNote();
+    renderPasteLabel();
+    render();
+  });
+
+  context.controls.append(
+    section(
+      { pt: 'Ângulos de Euler', en: 'Euler angles' },
+      sequence.element,
+      euler.element,
+      lockNote,
+    ),
+    section({ pt: 'Eixo–ângulo', en: 'Axis–angle' }, axis.element, angle.element),
+    section(
+      { pt: 'Quatérnio', en: 'Quaternion' },
+      quaternionOrder.element,
+      quaternionFields.element,
+    ),
+    angleUnitsNote,
+  );
+  context.readouts.append(
+    section(
+      { pt: 'Matriz de rotação', en: 'Rotation matrix' },
+      matrix.element,
+      nearest,
+      matrixChecks.element,
+    ),
+    h('div', { className: 'paste' }, pasteLabel, paste, pasteButton, pasteResult),
+  );
+  render();
+
+  return {
+    dispose() {
+      unsubscribe();
+      stage?.dispose();
+      sequence.dispose();
+      quaternionOrder.dispose();
+      matrixChecks.dispose();
+    },
+  };
+});
+
+/** Nine numbers in reading order (rows) as a column-major mat3. */
+function rowsToColumnMajor(rows: readonly number[]): Float64Array {
+  const m = new Float64Array(9);
+  for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) m[3 * c + r] = rows[3 * r + c] as number;
+  return m;
+}

@@ -1,0 +1,33 @@
+/**
+ * A demo's state in the address: read once when the page opens (what could not be used is shown as
+ * a notice, never a broken page), then written back, debounced, as the reader changes things.
+ */
+import type { DemoContext } from './shell';
+import type { Schema, UrlState, Values } from './url-state';
+import { readUrl, writeUrl } from './url-state-dom';
+
+type Mutable<T> = { -readonly [K in keyof T]: T[K] };
+
+export interface BoundState<S extends Schema> {
+  /** The current values; the demo changes them, then calls `save`. */
+  readonly values: Mutable<Values<S>>;
+  /** Writes the values into the address (replaceState, at most every 150 ms). */
+  save(): void;
+}
+
+export function bindUrlState<S extends Schema>(
+  state: UrlState<S>,
+  context: DemoContext,
+): BoundState<S> {
+  const { values, notices } = readUrl(state);
+  if (notices.length > 0) context.showNotices(notices.map((notice) => notice.message));
+  const current = { ...values } as Mutable<Values<S>>;
+  let timer = 0;
+  return {
+    values: current,
+    save() {
+      window.clearTimeout(timer);
+      timer = window.setTimeout(() => writeUrl(state, current), 150);
+    },
+  };
+}

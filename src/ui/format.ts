@@ -1,0 +1,63 @@
+/**
+ * Numbers as the reader sees them: in their language's notation (pt-BR writes 0,5; English 0.5),
+ * angles in their chosen units. Typing accepts either decimal mark.
+ */
+import type { AngleUnits, Language } from './preferences';
+import { getLanguage, getUnits } from './preferences';
+
+const formatters = new Map<string, Intl.NumberFormat>();
+
+function formatter(language: Language, digits: number): Intl.NumberFormat {
+  const key = `${language}:${digits}`;
+  let f = formatters.get(key);
+  if (!f) {
+    f = new Intl.NumberFormat(language === 'en' ? 'en-US' : 'pt-BR', {
+      minimumFractionDigits: digits,
+      maximumFractionDigits: digits,
+      useGrouping: false,
+    });
+    formatters.set(key, f);
+  }
+  return f;
+}
+
+/** A number with a fixed count of decimals, never "−0". */
+export function formatNumber(
+  value: number,
+  digits = 3,
+  language: Language = getLanguage(),
+): string {
+  if (!Number.isFinite(value)) return '—';
+  const text = formatter(language, digits).format(value === 0 ? 0 : value);
+  // Rounding can leave "-0,000"; show it as 0.
+  return /^-0([.,]0+)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
+}
+
+export function radiansToUnits(radians: number, units: AngleUnits = getUnits()): number {
+  return units === 'deg' ? (radians * 180) / Math.PI : radians;
+}
+
+export function unitsToRadians(value: number, units: AngleUnits = getUnits()): number {
+  return units === 'deg' ? (value * Math.PI) / 180 : value;
+}
+
+/** An angle in the chosen units, with its symbol: "45,0°" or "0,785 rad". */
+export function formatAngle(
+  radians: number,
+  units: AngleUnits = getUnits(),
+  language?: Language,
+): string {
+  return units === 'deg'
+    ? `${formatNumber(radiansToUnits(radians, 'deg'), 1, language)}°`
+    : `${formatNumber(radians, 3, language)} rad`;
+}
+
+/** Reads a typed number in either notation ("0,5" or "0.5", "−1" with a true minus too). */
+export function parseTypedNumber(text: string): number {
+  const cleaned = text
+    .trim()
+    .replace(/\u2212/g, '-')
+    .replace(',', '.');
+  if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(cleaned)) return NaN;
+  return Number(cleaned);
+}

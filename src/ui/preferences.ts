@@ -1,0 +1,83 @@
+/**
+ * The reader's preferences, shared by every page: language (pt-BR by default, or English) and angle
+ * units (degrees by default, or radians). Set by `?lang=` / `?units=`, remembered in localStorage,
+ * and announced to whoever listens, so text and readouts follow at once. `public/boot.js` applies the
+ * language before the first paint with the same rules.
+ */
+
+export type Language = 'pt' | 'en';
+export type AngleUnits = 'deg' | 'rad';
+
+const LANG_KEY = 'lesson.lang';
+const UNITS_KEY = 'lesson.units';
+
+type Listener = () => void;
+const listeners = new Set<Listener>();
+
+function stored(key: string): string | null {
+  try {
+    return localStorage.getItem(key);
+  } catch {
+    return null;
+  }
+}
+
+function store(key: string, value: string): void {
+  try {
+    localStorage.setItem(key, value);
+  } catch {
+    // Private mode or storage disabled: the choice lasts for this page only.
+  }
+}
+
+function initialLanguage(): Language {
+  const asked = new URLSearchParams(location.search).get('lang');
+  if (asked === 'pt' || asked === 'en') return asked;
+  return stored(LANG_KEY) === 'en' ? 'en' : 'pt';
+}
+
+function initialUnits(): AngleUnits {
+  const asked = new URLSearchParams(location.search).get('units');
+  if (asked === 'deg' || asked === 'rad') return asked;
+  return stored(UNITS_KEY) === 'rad' ? 'rad' : 'deg';
+}
+
+let language: Language = initialLanguage();
+let units: AngleUnits = initialUnits();
+
+function applyLanguage(): void {
+  document.documentElement.lang = language === 'en' ? 'en' : 'pt-BR';
+}
+applyLanguage();
+
+export function getLanguage(): Language {
+  return language;
+}
+
+export function getUnits(): AngleUnits {
+  return units;
+}
+
+export function setLanguage(next: Language): void {
+  if (next === language) return;
+  language = next;
+  store(LANG_KEY, next);
+  applyLanguage();
+  for (const listener of listeners) listener();
+}
+
+export function setUnits(next: AngleUnits): void {
+  if (next === units) return;
+  units = next;
+  store(UNITS_KEY, next);
+  for (const listener of listeners) listener();
+}
+
+/** Calls `listener` whenever the language or the units change; returns the unsubscribe. */
+export function onPreferencesChange(listener: Listener): () => void {
+  listeners.add(listener);
+  return () => listeners.delete(listener);
+}
+
+/** The reserved query keys every page understands (not a demo's own state). */
+export const RESERVED_KEYS = ['lang', 'embed', 'units'] as const;

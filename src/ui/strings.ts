@@ -1,0 +1,72 @@
+/**
+ * Every string of the shared interface, in both languages. The type makes a missing translation a
+ * compile error; tests/unit/ui/strings.test.ts also checks none is empty.
+ */
+import type { Language } from './preferences';
+import { getLanguage } from './preferences';
+
+export interface Bilingual {
+  readonly pt: string;
+  readonly en: string;
+}
+
+export const STRINGS = {
+  lessonTitle: { pt: 'Rotações e quatérnios', en: 'Rotations and quaternions' },
+  contents: { pt: 'Conteúdo', en: 'Contents' },
+  slideOf: { pt: 'Slide {n} de {total}', en: 'Slide {n} of {total}' },
+  previous: { pt: 'Anterior', en: 'Previous' },
+  next: { pt: 'Próximo', en: 'Next' },
+  language: { pt: 'Idioma', en: 'Language' },
+  angleUnits: { pt: 'Ângulos em', en: 'Angles in' },
+  degrees: { pt: 'graus', en: 'degrees' },
+  radians: { pt: 'radianos', en: 'radians' },
+  copyLink: { pt: 'Copiar link', en: 'Copy link' },
+  linkCopied: { pt: 'Link copiado', en: 'Link copied' },
+  copyEmbed: { pt: 'Copiar código para incorporar', en: 'Copy embed code' },
+  embedCopied: { pt: 'Código copiado', en: 'Code copied' },
+  copyFailed: {
+    pt: 'Não foi possível copiar; selecione o texto e copie à mão.',
+    en: 'Could not copy; select the text and copy it by hand.',
+  },
+  present: { pt: 'Apresentar (f)', en: 'Present (f)' },
+  leavePresent: { pt: 'Sair da apresentação (Esc)', en: 'Leave presentation (Esc)' },
+  openLesson: { pt: 'Abrir na aula completa', en: 'Open in the full lesson' },
+  play: { pt: 'Animar', en: 'Play' },
+  pause: { pt: 'Pausar', en: 'Pause' },
+  reset: { pt: 'Recomeçar', en: 'Reset' },
+  demo: { pt: 'Demonstração', en: 'Demo' },
+  readouts: { pt: 'Valores', en: 'Readouts' },
+  controls: { pt: 'Controles', en: 'Controls' },
+  urlNotice: {
+    pt: 'Alguns parâmetros do endereço foram ajustados:',
+    en: 'Some parameters in the address were adjusted:',
+  },
+  dismiss: { pt: 'Fechar', en: 'Dismiss' },
+  quaternionOrder: {
+    pt: 'Ordem da aula: q0 (escalar); q1, q2, q3 (vetor)',
+    en: 'Lecture order: q0 (scalar); q1, q2, q3 (vector)',
+  },
+  orthogonal: { pt: 'R Rᵀ = I', en: 'R Rᵀ = I' },
+  orthogonalityError: { pt: '‖R Rᵀ − I‖ = {value}', en: '‖R Rᵀ − I‖ = {value}' },
+  determinant: { pt: 'det R = {value}', en: 'det R = {value}' },
+  isRotation: { pt: 'é uma rotação', en: 'is a rotation' },
+  notRotation: { pt: 'não é uma rotação', en: 'is not a rotation' },
+  dragHint: {
+    pt: 'Arraste para girar a câmera; use os controles ou o teclado para o resto.',
+    en: 'Drag to orbit the camera; use the controls or the keyboard for the rest.',
+  },
+} as const satisfies Record<string, Bilingual>;
+
+export type StringKey = keyof typeof STRINGS;
+
+/** The string in the current (or given) language, with `{name}` placeholders filled. */
+export function t(
+  key: StringKey | Bilingual,
+  values: Record<string, string | number> = {},
+  language: Language = getLanguage(),
+): string {
+  const entry = typeof key === 'string' ? STRINGS[key] : key;
+  return entry[language].replace(/\{(\w+)\}/g, (match, name: string) =>
+    name in values ? String(values[name]) : match,
+  );
+}

@@ -1,0 +1,642 @@
+/**
+ * Typed, validated query-string state for the demos: a schema of fields, each with a default, is
+ * read from `location.search` (`parse`) and written back (`serialize`). Pure: no DOM here (the one
+ * DOM helper, `writeUrl`, is in url-state-dom.ts).
+ *
+ * Decisions, so every demo behaves alike:
+ * - `parse` never throws and never returns NaN or ±Infinity. A missing, invalid or empty parameter
+ *   gives the field's default; each problem is reported as a `Notice` with pt-BR and English text.
+ * - A repeated key: the last occurrence wins, silently (the earlier ones are not even checked).
+ * - The site-wide keys `lang`, `embed` and `units` (`RESERVED_KEYS`) are skipped silently; a schema
+ *   may not define them.
+ * - Angles are radians in memory and degrees in the URL (whatever `units` says: that key only picks
+ *   the units the page displays), written with at most 4 decimals. A hand-written value may carry a
+ *   `deg`, `°` or `rad` suffix (`?alpha=1.5708rad`).
+ * - `serialize` writes only the keys whose URL form differs from the default's, in schema order, so
+ *   the output is short and stable; `''` when everything is at its default. No leading `?`.
+ * - URL forms are canonical: numbers without trailing zeros, `-0` as `0`, booleans as `1`/`0`,
+ *   vectors and quaternions as comma-separated components (commas left unescaped).
+ * - Numbers: plain decimal or exponent notation (`1.5`, `-2`, `.5`, `1e-3`); not `NaN`, `Infinity`,
+ *   hex or decimal commas. Out-of-range values are clamped, with a 'clamped' notice.
+ */
+import { normalizeQuat } from '../math';
+
+/** Keys every page understands; a demo's schema never claims them and `parse` ignores them. */
+export const RESERVED_KEYS = ['lang', 'embed', 'units'] as const;
+export type ReservedKey = (typeof RESERVED_KEYS)[number];
+
+export interface Bilingual {
+  readonly pt: string;
+  readonly en: string;
+}
+
+export type NoticeKind = 'unknown' | 'invalid' | 'clamped' | 'normalized';
+
+export interface Notice {
+  readonly key: string;
+  readonly kind: NoticeKind;
+  /** The value as it came in the URL (decoded). */
+  readonly raw: string;
+  readonly message: Bilingual;
+}
+
+/** What a field makes of one raw URL value. */
+export type Decoded<T> =
+  | { readonly ok: true; readonly value: T }
+  | {
+      readonly ok: true;
+      readonly value: T;
+      readonly kind: 'clamped' | 'normalized';
+      readonly message: Bilingual;
+    }
+  | { readonly ok: false; readonly message: Bilingual };
+
+export type FieldType =
+  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3';
+
+export interface Field<T> {
+  readonly type: FieldType;
+  readonly default: T;
+  /** Reads a raw (already percent-decoded) URL value; never throws. */
+  decode(raw: string, key: string): Decoded<T>;
+  /** The canonical URL form; a value that is not valid for the field is written as the default. */
+  encode(value: T): string;
+}
+
+// Method syntax in `Field` makes it bivariant in T, so any Field<T> fits here.
+export type Schema = Readonly<Record<string, Field<unknown>>>;
+export type FieldValue<F> = F extends Field<infer T> ? T : never;
+export type Values<S extends Schema> = { readonly [K in keyof S]: FieldValue<S[K]> };
+
+export interface ParseResult<S extends Schema> {
+  readonly values: Values<S>;
+  /** In the order the parameters appear in the query string. */
+  readonly notices: Notice[];
+}
+
+export interface UrlState<S extends Schema> {
+  readonly schema: S;
+  readonly defaults: Values<S>;
+  /** `search` with or without the leading `?` (a `#…` tail is ignored). Never throws. */
+  parse(search: string): ParseResult<S>;
+  /** `key=value&…` for the non-default values (missing keys count as default); no leading `?`. */
+  serialize(values: Partial<Values<S>>): string;
+}
+
+export type Vec3Tuple = readonly [number, number, number];
+export type QuatTuple = readonly [number, number, number, number];
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Numbers and their text                                                                          */
+
+const NUMBER = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
+const DECIMAL_COMMA = /^[+-]?\d+,\d+$/;
+
+type NumberRead = { readonly ok: true; readonly value: number } | { readonly ok: false };
+
+/** A finite number in plain or exponent notation (surrounding spaces allowed), -0 read as 0. */
+function readNumber(raw: string): NumberRead {
+  const text = raw.trim();
+  if (!NUMBER.test(text)) return { ok: false };
+  const value = Number(text);
+  return Number.isFinite(value) ? { ok: true, value: value + 0 } : { ok: false };
+}
+
+/** x with at most `decimals` decimals, no trailing zeros, no `-0`. */
+function formatDecimal(x: number, decimals: number): string {
+  if (!Number.isFinite(x)) return '0';
+  if (Math.abs(x) >= 1e21) return String(x);
+  let text = x.toFixed(decimals);
+  if (text.includes('.')) text = text.replace(/\.?0+$/, '');
+  return text === '-0' ? '0' : text;
+}
+
+/** The shortest text that reads back as exactly x (`String`), `-0` as `0`. */
+function formatExact(x: number): string {
+  return Number.isFinite(x) ? String(x + 0) : '0';
+}
+
+/** How many decimals a step such as 0.25 or 1e-3 has (capped at 20). */
+function decimalsOf(step: number): number {
+  if (!(step > 0) || !Number.isFinite(step)) return 20;
+  const [mantissa = '', exponent = '0'] = String(step).split('e');
+  const fraction = mantissa.split('.')[1] ?? '';
+  return Math.min(20, Math.max(0, fraction.length - Number(exponent)));
+}
+
+/** A number for a message, 6 significant digits; pt-BR with a decimal comma. */
+function show(x: number): Bilingual {
+  const en = Number.isFinite(x) ? String(Number(x.toPrecision(6)) + 0) : String(x);
+  return { pt: en.replace('.', ','), en };
+}
+
+/** Long raw values are cut in messages (the notice's `raw` keeps all of it). */
+function quote(raw: string): string {
+  const chars = Array.from(raw);
+  return JSON.stringify(chars.length > 40 ? `${chars.slice(0, 40).join('')}…` : raw);
+}
+
+function clamp(x: number, min: number, max: number): number {
+  return x < min ? min : x > max ? max : x;
+}
+
+function rangeText(min: number, max: number, unit = ''): Bilingual | undefined {
+  const a = show(min),
+    b = show(max);
+  if (Number.isFinite(min) && Number.isFinite(max))
+    return {
+      pt: `entre ${a.pt}${unit} e ${b.pt}${unit}`,
+      en: `between ${a.en}${unit} and ${b.en}${unit}`,
+    };
+  if (Number.isFinite(min))
+    return { pt: `de no mínimo ${a.pt}${unit}`, en: `at least ${a.en}${unit}` };
+  if (Number.isFinite(max))
+    return { pt: `de no máximo ${b.pt}${unit}`, en: `at most ${b.en}${unit}` };
+  return undefined;
+}
+
+function withRange(what: Bilingual, range: Bilingual | undefined): Bilingual {
+  return range ? { pt: `${what.pt} ${range.pt}`, en: `${what.en} ${range.en}` } : what;
+}
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Messages                                                                                        */
+
+function invalid(
+  raw: string,
+  key: string,
+  expected: Bilingual,
+  fallback: string,
+  extra?: Bilingual,
+): Decoded<never> {
+  const head: Bilingual =
+    raw.trim() === ''
+      ? { pt: `O parâmetro "${key}" está vazio`, en: `The parameter "${key}" is empty` }
+      : {
+          pt: `O valor ${quote(raw)} do parâmetro "${key}" não é válido`,
+          en: `The value ${quote(raw)} of parameter "${key}" is not valid`,
+        };
+  const hint =
+    extra ??
+    (DECIMAL_COMMA.test(raw.trim())
+      ? {
+          pt: ' Use ponto como separador decimal (1.5, não 1,5).',
+          en: ' Use a dot as the decimal separator (1.5, not 1,5).',
+        }
+      : { pt: '', en: '' });
+  return {
+    ok: false,
+    message: {
+      pt: `${head.pt}: esperava ${expected.pt}. Usei o valor padrão (${fallback}).${hint.pt}`,
+      en: `${head.en}: expected ${expected.en}. Using the default (${fallback}).${hint.en}`,
+    },
+  };
+}
+
+function clampedMessage(raw: string, key: string, range: Bilingual, result: Bilingual): Bilingual {
+  return {
+    pt: `O valor ${quote(raw)} do parâmetro "${key}" está fora do intervalo (${range.pt}) e foi ajustado para ${result.pt}.`,
+    en: `The value ${quote(raw)} of parameter "${key}" is out of range (${range.en}) and was clamped to ${result.en}.`,
+  };
+}
+
+function unknownMessage(key: string): Bilingual {
+  const name = quote(key);
+  return {
+    pt: `O parâmetro ${name} não é conhecido e foi ignorado.`,
+    en: `The parameter ${name} is not known and was ignored.`,
+  };
+}
+
+/* ---------------------------------------------------------------------------------------------- */
+/* Fields                                                                                          */
+
+function checkBounds(min: number, max: number, what: string): void {
+  if (Number.isNaN(min) || Number.isNaN(max) || min > max)
+    throw new RangeError(`${what}: min (${min}) must not exceed max (${max}).`);
+}
+
+function checkDefault(ok: boolean, what: string, value: unknown): void {
+  if (!ok) throw new RangeError(`${what}: the default ${JSON.stringify(value)} is not valid.`);
+}
+
+function scalarField(
+  type: 'number' | 'integer',
+  options: { min: number; max: number; default: number; step?: number },
+): Field<number> {
+  const { min, max, step } = options;
+  checkBounds(min, max, type);
+  const integer = type === 'integer';
+  const lo = integer ? Math.ceil(min) : min;
+  const hi = integer ? Math.floor(max) : max;
+  const valid = (x: unknown): x is number =>
+    typeof x === 'number' &&
+    Number.isFinite(x) &&
+    x >= lo &&
+    x <= hi &&
+    (!integer || Number.isInteger(x));
+  checkDefault(valid(options.default), type, options.default);
+  const fallback = options.default;
+  const decimals = step === undefined || integer ? undefined : decimalsOf(step);
+  const format = (x: number) =>
+    decimals === undefined ? formatExact(x) : formatDecimal(x, decimals);
+  const range = rangeText(lo, hi);
+  const expected = withRange(
+    integer
+      ? { pt: 'um número inteiro', en: 'a whole number' }
+      : { pt: 'um número', en: 'a number' },
+    range,
+  );
+  return {
+    type,
+    default: fallback,
+    decode(raw, key) {
+      const read = readNumber(raw);
+      if (!read.ok || (integer && !Number.isInteger(read.value)))
+        return invalid(raw, key, expected, format(fallback));
+      const value = clamp(read.value, lo, hi);
+      if (value === read.value || !range) return { ok: true, value };
+      return {
+        ok: true,
+        value,
+        kind: 'clamped',
+        message: clampedMessage(raw, key, range, show(value)),
+      };
+    },
+    encode(value) {
+      return format(valid(value) ? value : fallback);
+    },
+  };
+}
+
+/** A real number in [min, max]; with `step`, written with as many decimals as the step has. */
+export function number(options: {
+  min: number;
+  max: number;
+  default: number;
+  step?: number;
+}): Field<number> {
+  return scalarField('number', options);
+}
+
+/** A whole number in [min, max]; `2.5` is invalid (not rounded), `2.0` and `2e3` are fine. */
+export function integer(options: { min: number; max: number; default: number }): Field<number> {
+  return scalarField('integer', options);
+}
+
+const DEG = 180 / Math.PI;
+const RAD = Math.PI / 180;
+const ANGLE = /^(.*?)\s*(deg|°|rad)?$/i;
+
+/**
+ * An angle: radians in memory (`default`, `min`, `max` in radians too), degrees in the URL with at
+ * most 4 decimals. Unbounded unless min/max are given.
+ */
+export function angle(options: { default: number; min?: number; max?: number }): Field<number> {
+  const min = options.min ?? -Infinity;
+  const max = options.max ?? Infinity;
+  checkBounds(min, max, 'angle');
+  const valid = (x: unknown): x is number =>
+    typeof x === 'number' && Number.isFinite(x) && x >= min && x <= max && Number.isFinite(x * DEG);
+  checkDefault(valid(options.default), 'angle', options.default);
+  const fallback = options.default;
+  const format = (x: number) => formatDecimal(x * DEG, 4);
+  const range = rangeText(min * DEG, max * DEG, '°');
+  const expected = withRange({ pt: 'um ângulo em graus', en: 'an angle in degrees' }, range);
+  const degrees = (x: number): Bilingual => {
+    const text = show(x * DEG);
+    return { pt: `${text.pt}°`, en: `${text.en}°` };
+  };
+  return {
+    type: 'angle',
+    default: fallback,
+    decode(raw, key) {
+      const match = ANGLE.exec(raw.trim());
+      const read = readNumber(match?.[1] ?? '');
+      const radians = match?.[2]?.toLowerCase() === 'rad';
+      const inRadians = read.ok ? (radians ? read.value : read.value * RAD) : NaN;
+      if (!read.ok || !Number.isFinite(inRadians) || !Number.isFinite(inRadians * DEG))
+        return invalid(raw, key, expected, `${format(fallback)}°`);
+      const value = clamp(inRadians, min, max);
+      // 180° read as radians may overshoot π by an ulp: clamp that silently.
+      if (Math.abs(value - inRadians) <= 1e-9 * Math.max(1, Math.abs(value)) || !range)
+        return { ok: true, value };
+      return {
+        ok: true,
+        value,
+        kind: 'clamped',
+        message: clampedMessage(raw, key, range, degrees(value)),
+      };
+    },
+    encode(value) {
+      return format(valid(value) ? value : fallback);
+    },
+  };
+}
+
+const TRUE = new Set(['1', 'true']);
+const FALSE = new Set(['0', 'false']);
+
+/** `1`/`true` or `0`/`false` (any case) in the URL, written `1`/`0`. */
+export function boolean(options: { default: boolean }): Field<boolean> {
+  const fallback = options.default;
+  const expected = { pt: '1, 0, true ou false', en: '1, 0, true or false' };
+  return {
+    type: 'boolean',
+    default: fallback,
+    decode(raw, key) {
+      const text = raw.trim().toLowerCase();
+      if (TRUE.has(text)) return { ok: true, value: true };
+      if (FALSE.has(text)) return { ok: true, value: false };
+      return invalid(raw, key, expected, fallback ? '1' : '0');
+    },
+    encode(value) {
+      return (typeof value === 'boolean' ? value : fallback) ? '1' : '0';
+    },
+  };
+}
+
+/** One of a fixed list of strings, matched exactly (case matters: Euler 'XYZ' is not 'xyz'). */
+export function choice<const V extends readonly string[]>(
+  values: V,
+  defaultValue: V[number],
+): Field<V[number]> {
+  const allowed = new Set<string>(values);
+  checkDefault(allowed.has(defaultValue), 'choice', defaultValue);
+  const list = values.length <= 30 ? values.join(', ') : `${values.slice(0, 30).join(', ')}, …`;
+  const expected = { pt: `um destes valores: ${list}`, en: `one of: ${list}` };
+  const isAllowed = (x: unknown): x is V[number] => typeof x === 'string' && allowed.has(x);
+  return {
+    type: 'choice',
+    default: defaultValue,
+    decode(raw, key) {
+      const text = raw.trim();
+      if (isAllowed(text)) return { ok: true, value: text };
+      const folded = values.filter((v) => v.toLowerCase() === text.toLowerCase());
+      const hint =
+        folded.length > 0
+          ? {
+              pt: ` Maiúsculas e minúsculas contam (talvez ${folded.join(' ou ')}?).`,
+              en: ` Case matters (did you mean ${folded.join(' or ')}?).`,
+            }
+          : undefined;
+      return invalid(raw, key, expected, defaultValue, hint);
+    },
+    encode(value) {
+      return isAllowed(value) ? value : defaultValue;
+    },
+  };
+}
+
+/** Comma-separated finite numbers, exactly `count` of them. */
+function readComponents(raw: string, count: number): number[] | undefined {
+  const parts = raw.split(',');
+  if (parts.length !== count) return undefined;
+  const out: number[] = [];
+  for (const part of parts) {
+    const read = readNumber(part);
+    if (!read.ok) return undefined;
+    out.push(read.value);
+  }
+  return out;
+}
+
+function isFiniteTuple(x: unknown, count: number): x is readonly number[] {
+  if (typeof x !== 'object' || x === null) return false;
+  const list = x as ArrayLike<unknown>;
+  if (list.length !== count) return false;
+  for (let i = 0; i < count; i++) {
+    const c = list[i];
+    if (typeof c !== 'number' || !Number.isFinite(c)) return false;
+  }
+  return true;
+}
+
+const QUAT_DECIMALS = 6;
+/** |q| this close to 1 is normalized silently (6 written decimals leave up to ~1e-6). */
+const UNIT_TOLERANCE = 1e-5;
+
+function unitTuple(q: readonly number[]): QuatTuple | undefined {
+  const out = new Float64Array(4);
+  const x = q[0] ?? 0,
+    y = q[1] ?? 0,
+    z = q[2] ?? 0,
+    w = q[3] ?? 0;
+  if (x === 0 && y === 0 && z === 0 && w === 0) return undefined;
+  normalizeQuat(out, [x, y, z, w]);
+  const [a = 0, b = 0, c = 0, d = 1] = out;
+  const tuple = [a + 0, b + 0, c + 0, d + 0] as const;
+  return tuple.every(Number.isFinite) ? tuple : undefined;
+}
+
+/**
+ * A rotation quaternion [x, y, z, w] (the site's order), `x,y,z,w` in the URL with 6 decimals.
+ * Read values are normalized (a 'normalized' notice unless |q| was within 1e-5 of 1); the zero
+ * quaternion is invalid. The sign is kept (q and −q stay distinct in the URL).
+ */
+export function quaternion(options: { default: QuatTuple }): Field<QuatTuple> {
+  checkDefault(isFiniteTuple(options.default, 4), 'quaternion', options.default);
+  const fallback = unitTuple(options.default);
+  if (!fallback) throw new RangeError('quaternion: the default must not be the zero quaternion.');
+  const format = (q: QuatTuple) => q.map((c) => formatDecimal(c, QUAT_DECIMALS)).join(',');
+  const expected = {
+    pt: 'quatro números x,y,z,w separados por vírgulas',
+    en: 'four comma-separated numbers x,y,z,w',
+  };
+  return {
+    type: 'quaternion',
+    default: fallback,
+    decode(raw, key) {
+      const q = readComponents(raw, 4);
+      if (!q) return invalid(raw, key, expected, format(fallback));
+      const unit = unitTuple(q);
+      if (!unit)
+        return invalid(raw, key, expected, format(fallback), {
+          pt: ' O quatérnio zero não representa nenhuma rotação.',
+          en: ' The zero quaternion is not a rotation.',
+        });
+      const length = Math.hypot(...q);
+      if (Math.abs(length - 1) <= UNIT_TOLERANCE) return { ok: true, value: unit };
+      return {
+        ok: true,
+        value: unit,
+        kind: 'normalized',
+        message: {
+          pt: `O quatérnio ${quote(raw)} do parâmetro "${key}" não tinha norma 1 (tinha ${show(length).pt}) e foi normalizado.`,
+          en: `The quaternion ${quote(raw)} of parameter "${key}" did not have unit length (it had ${show(length).en}) and was normalized.`,
+        },
+      };
+    },
+    encode(value) {
+      return format((isFiniteTuple(value, 4) && unitTuple(value)) || fallback);
+    },
+  };
+}
+
+/**
+ * Three numbers, `x,y,z` in the URL; each component clamped to [min, max] (default unbounded).
+ * With `step`, written with as many decimals as the step has, else exactly.
+ */
+export function vector3(options: {
+  default: Vec3Tuple;
+  min?: number;
+  max?: number;
+  step?: number;
+}): Field<Vec3Tuple> {
+  const min = options.min ?? -Infinity;
+  const max = options.max ?? Infinity;
+  checkBounds(min, max, 'vector3');
+  const valid = (v: unknown): v is Vec3Tuple =>
+    isFiniteTuple(v, 3) && v.every((c) => c >= min && c <= max);
+  checkDefault(valid(options.default), 'vector3', options.default);
+  const [d0, d1, d2] = options.default;
+  const fallback: Vec3Tuple = [d0 + 0, d1 + 0, d2 + 0];
+  const decimals = options.step === undefined ? undefined : decimalsOf(options.step);
+  const one = (x: number) => (decimals === undefined ? formatExact(x) : formatDecimal(x, decimals));
+  const format = (v: Vec3Tuple) => v.map(one).join(',');
+  const range = rangeText(min, max);
+  const expected: Bilingual = {
+    pt: `três números x,y,z separados por vírgulas${range ? `, cada um ${range.pt}` : ''}`,
+    en: `three comma-separated numbers x,y,z${range ? `, each ${range.en}` : ''}`,
+  };
+  return {
+    type: 'vector3',
+    default: fallback,
+    decode(raw, key) {
+      const v = readComponents(raw, 3);
+      if (!v) return invalid(raw, key, expected, format(fallback));
+      const [x = 0, y = 0, z = 0] = v;
+      const value: Vec3Tuple = [clamp(x, min, max), clamp(y, min, max), clamp(z, min, max)];
+      if (!range || value.every((c, i) => c === v[i])) return { ok: true, value };
+      return {
+        ok: true,
+        value,
+        kind: 'clamped',
+        message: clampedMessage(raw, key, range, { pt: format(value), en: format(value) }),
+      };
+    },
+    encode(value) {
+      return format(valid(value) ? value : fallback);
+    },
+  };
+}
+
+/* ---------------------------------------------------------------------------------------------- */
+/* The state                                                                                       */
+
+const RESERVED = new Set<string>(RESERVED_KEYS);
+
+/** Percent-encodes for a query string, leaving commas readable; lone surrogates become U+FFFD. */
+export function encodeQueryComponent(text: string): string {
+  const wellFormed = text.replace(
+    /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/g,
+    '\uFFFD',
+  );
+  return encodeURIComponent(wellFormed).replace(/%2C/gi, ',');
+}
+
+function entries(search: string): [string, string][] {
+  try {
+    const hash = search.indexOf('#');
+    return [...new URLSearchParams(hash >= 0 ? search.slice(0, hash) : search)];
+  } catch {
+    return [];
+  }
+}
+
+/**
+ * The state of a demo. Throws (at definition time, a programming error) if a key is reserved or a
+ * field's default is not valid for it.
+ */
+export function defineState<const S extends Schema>(
+  schema: S & { readonly [K in ReservedKey]?: never },
+): UrlState<S> {
+  const keys = Object.keys(schema);
+  for (const key of keys) {
+    if (RESERVED.has(key))
+      throw new RangeError(`defineState: "${key}" is reserved for the whole site.`);
+  }
+  const fieldOf = (key: string): Field<unknown> | undefined =>
+    Object.hasOwn(schema, key) ? schema[key] : undefined;
+  const defaults: Record<string, unknown> = {};
+  const defaultText: Record<string, string> = {};
+  for (const key of keys) {
+    const field = fieldOf(key);
+    if (!field) continue;
+    defaults[key] = field.default;
+    defaultText[key] = field.encode(field.default);
+  }
+  const frozenDefaults = Object.freeze({ ...defaults }) as Values<S>;
+
+  return {
+    schema,
+    defaults: frozenDefaults,
+    parse(search) {
+      const values: Record<string, unknown> = { ...defaults };
+      const notices: Notice[] = [];
+      const last = new Map<string, string>();
+      for (const [key, raw] of entries(typeof search === 'string' ? search : '')) {
+        last.delete(key); // so that the notices follow the last occurrence's position
+        last.set(key, raw);
+      }
+      for (const [key, raw] of last) {
+        if (RESERVED.has(key)) continue;
+        const field = fieldOf(key);
+        if (!field) {
+          notices.push({ key, kind: 'unknown', raw, message: unknownMessage(key) });
+          continue;
+        }
+        let decoded: Decoded<unknown>;
+        try {
+          decoded = field.decode(raw, key);
+        } catch {
+          decoded = invalid(raw, key, { pt: 'outro valor', en: 'another value' }, 'padrão');
+        }
+        if (!decoded.ok) {
+          notices.push({ key, kind: 'invalid', raw, message: decoded.message });
+          continue;
+        }
+        values[key] = decoded.value;
+        if ('kind' in decoded)
+          notices.push({ key, kind: decoded.kind, raw, message: decoded.message });
+      }
+      return { values: values as Values<S>, notices };
+    },
+    serialize(values) {
+      const parts: string[] = [];
+      const given = values as Record<string, unknown>;
+      for (const key of keys) {
+        const field = fieldOf(key);
+        if (!field || !Object.hasOwn(given, key) || given[key] === undefined) continue;
+        let text: string;
+        try {
+          text = field.encode(given[key]);
+        } catch {
+          continue;
+        }
+        if (text === defaultText[key]) continue;
+        parts.push(`${encodeQueryComponent(key)}=${encodeQueryComponent(text)}`);
+      }
+      return parts.join('&');
+    },
+  };
+}
+
+/**
+ * The search string (`''` or `?…`) of a page showing `query` (from `serialize`): the reserved keys
+ * of `currentSearch` (lang, embed, units) first, in their order, then the state. Everything else in
+ * `currentSearch` (old state, unknown keys) is dropped.
+ */
+export function mergeSearch(
+  currentSearch: string,
+  query: string,
+  keep: readonly string[] = RESERVED_KEYS,
+): string {
+  const kept = new Map<string, string>();
+  for (const [key, value] of entries(currentSearch)) if (keep.includes(key)) kept.set(key, value);
+  const parts = [...kept].map(
+    ([key, value]) => `${encodeQueryComponent(key)}=${encodeQueryComponent(value)}`,
+  );
+  if (query !== '') parts.push(query);
+  return parts.length > 0 ? `?${parts.join('&')}` : '';
+}

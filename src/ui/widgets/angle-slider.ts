@@ -1,0 +1,143 @@
+/**
+ * An angle control: a slider and a typed number side by side, in the reader's units (degrees or
+ * radians), kept in step. The slider is a native range input, so it has the ARIA slider role,
+ * arrow/PageUp/PageDown/Home/End keys and touch for free; its spoken value carries the unit.
+ */
+import { h, uid } from '../dom';
+import {
+  formatAngle,
+  formatNumber,
+  parseTypedNumber,
+  radiansToUnits,
+  unitsToRadians,
+} from '../format';
+import { getUnits, onPreferencesChange } from '../preferences';
+import { t, type Bilingual } from '../strings';
+
+export interface AngleSliderOptions {
+  readonly label: Bilingual;
+  readonly minRadians: number;
+  readonly maxRadians: number;
+  readonly valueRadians: number;
+  /** Colour swatch and letter for an axis-bound angle (colour is never the only cue). */
+  readonly axis?: 'x' | 'y' | 'z';
+  readonly onInput: (radians: number) => void;
+}
+
+export class AngleSlider {
+  readonly element: HTMLElement;
+  private readonly range: HTMLInputElement;
+  private readonly number: HTMLInputElement;
+  private readonly labelText: HTMLElement;
+  private readonly unitText: HTMLElement;
+  private readonly error: HTMLElement;
+  private value: number;
+  private readonly unsubscribe: () => void;
+
+  constructor(private readonly options: AngleSliderOptions) {
+    this.value = clamp(options.valueRadians, options.minRadians, options.maxRadians);
+    const id = uid('angle');
+    this.labelText = h('span', { className: 'label-text' });
+    this.range = h('input', { type: 'range', id, className: 'angle-range' });
+    this.number = h('input', {
+      type: 'text',
+      inputmode: 'decimal',
+      className: 'angle-number',
+      'aria-describedby': `${id}-error`,
+      autocomplete: 'off',
+      spellcheck: 'false',
+    });
+    this.unitText = h('span', { className: 'unit', 'aria-hidden': 'true' });
+    this.error = h('span', { className: 'field-error', id: `${id}-error`, role: 'status' });
+    const swatch = options.axis
+      ? h(
+          'span',
+          { className: `axis-tag axis-${options.axis}`, 'aria-hidden': 'true' },
+          options.axis.toUpperCase(),
+        )
+      : null;
+    this.element = h(
+      'div',
+      { className: 'angle-slider' },
+      h('label', { for: id }, swatch, this.labelText),
+      h('div', { className: 'angle-inputs' }, this.range, this.number, this.unitText),
+      this.error,
+    );
+    this.range.addEventListener('input', () => {
+      this.set(unitsToRadians(Number(this.range.value)), true);
+    });
+    this.number.addEventListener('change', () => this.commitTyped());
+    this.number.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') this.commitTyped();
+    });
+    this.unsubscribe = onPreferencesChange(() => this.render());
+    this.render();
+  }
+
+  get radians(): number {
+    return this.value;
+  }
+
+  /** Sets the angle (clamped); `notify` calls onInput as a person's change would. */
+  set(radians: number, notify = false): void {
+    if (!Number.isFinite(radians)) return;
+    this.value = clamp(radians, this.options.minRadians, this.options.maxRadians);
+    this.render();
+    if (notify) this.options.onInput(this.value);
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+    this.element.remove();
+  }
+
+  private commitTyped(): void {
+    const typed = parseTypedNumber(this.number.value);
+    if (!Number.isFinite(typed)) {
+      this.number.setAttribute('aria-invalid', 'true');
+      this.error.textContent = t({
+        pt: 'Digite um número, como 45 ou −12,5.',
+        en: 'Type a number, such as 45 or −12.5.',
+      });
+      return;
+    }
+    const radians = unitsToRadians(typed);
+    const min = this.options.minRadians,
+      max = this.options.maxRadians;
+    this.number.removeAttribute('aria-invalid');
+    this.error.textContent =
+      radians < min || radians > max
+        ? t(
+            {
+              pt: 'Fora do intervalo: ajustado para {value}.',
+              en: 'Out of range: set to {value}.',
+            },
+            { value: formatAngle(clamp(radians, min, max)) },
+          )
+        : '';
+    this.set(radians, true);
+  }
+
+  private render(): void {
+    const units = getUnits();
+    const degrees = units === 'deg';
+    this.labelText.textContent = t(this.options.label);
+    this.range.min = String(radiansToUnits(this.options.minRadians));
+    this.range.max = String(radiansToUnits(this.options.maxRadians));
+    this.range.step = degrees ? '0.5' : '0.005';
+    this.range.value = String(radiansToUnits(this.value));
+    this.range.setAttribute('aria-valuetext', formatAngle(this.value));
+    if (document.activeElement !== this.number) {
+      this.number.value = formatNumber(radiansToUnits(this.value), degrees ? 1 : 3);
+    }
+    this.number.setAttribute(
+      'aria-label',
+      `${t(this.options.label)} (${degrees ? t('degrees') : t('radians')})`,
+    );
+    this.unitText.textContent = degrees ? '°' : 'rad';
+  }
+}
+
+function clamp(value: number, min: number, max: number): number {
+  return value < min ? min : value > max ? max : value;
+}

@@ -1,0 +1,125 @@
+/** Toggles and the play/pause button, as real buttons with aria-pressed. */
+import { h } from '../dom';
+import { onPreferencesChange } from '../preferences';
+import { t, type Bilingual } from '../strings';
+
+export class Toggle {
+  readonly element: HTMLButtonElement;
+  private pressed: boolean;
+  private readonly unsubscribe: () => void;
+
+  constructor(
+    private readonly label: Bilingual,
+    initial: boolean,
+    private readonly onChange: (pressed: boolean) => void,
+  ) {
+    this.pressed = initial;
+    this.element = h('button', { type: 'button', className: 'toggle' });
+    this.element.addEventListener('click', () => this.set(!this.pressed, true));
+    this.unsubscribe = onPreferencesChange(() => this.render());
+    this.render();
+  }
+
+  get value(): boolean {
+    return this.pressed;
+  }
+
+  set(pressed: boolean, notify = false): void {
+    this.pressed = pressed;
+    this.render();
+    if (notify) this.onChange(pressed);
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+  }
+
+  private render(): void {
+    this.element.textContent = t(this.label);
+    this.element.setAttribute('aria-pressed', String(this.pressed));
+  }
+}
+
+/** Whether the reader asked the system for less motion (then nothing plays by itself). */
+export function prefersReducedMotion(): boolean {
+  return (
+    typeof matchMedia !== 'undefined' && matchMedia('(prefers-reduced-motion: reduce)').matches
+  );
+}
+
+export class PlayPause {
+  readonly element: HTMLButtonElement;
+  private playing = false;
+  private readonly unsubscribe: () => void;
+
+  constructor(private readonly onChange: (playing: boolean) => void) {
+    this.element = h('button', { type: 'button', className: 'play-pause' });
+    this.element.addEventListener('click', () => this.set(!this.playing, true));
+    this.unsubscribe = onPreferencesChange(() => this.render());
+    this.render();
+  }
+
+  get isPlaying(): boolean {
+    return this.playing;
+  }
+
+  set(playing: boolean, notify = false): void {
+    this.playing = playing;
+    this.render();
+    if (notify) this.onChange(playing);
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+  }
+
+  private render(): void {
+    this.element.textContent = this.playing ? `❚❚ ${t('pause')}` : `▶ ${t('play')}`;
+    this.element.setAttribute('aria-pressed', String(this.playing));
+  }
+}
+
+/** A labelled select, its options in both languages. */
+export class Choice<T extends string> {
+  readonly element: HTMLElement;
+  readonly select: HTMLSelectElement;
+  private readonly labelText: HTMLElement;
+  private readonly unsubscribe: () => void;
+
+  constructor(
+    private readonly label: Bilingual,
+    private readonly options: readonly { value: T; label: Bilingual | string }[],
+    initial: T,
+    private readonly onChange: (value: T) => void,
+  ) {
+    this.select = h('select', {});
+    for (const option of options) this.select.append(h('option', { value: option.value }));
+    this.select.value = initial;
+    this.labelText = h('span', { className: 'label-text' });
+    this.element = h('label', { className: 'choice' }, this.labelText, this.select);
+    this.select.addEventListener('change', () => this.onChange(this.select.value as T));
+    this.unsubscribe = onPreferencesChange(() => this.render());
+    this.render();
+  }
+
+  get value(): T {
+    return this.select.value as T;
+  }
+
+  set(value: T): void {
+    this.select.value = value;
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+  }
+
+  private render(): void {
+    this.labelText.textContent = t(this.label);
+    this.options.forEach((option, i) => {
+      const element = this.select.options[i];
+      if (element)
+        element.textContent = typeof option.label === 'string' ? option.label : t(option.label);
+    });
+  }
+}

@@ -1,0 +1,154 @@
+/**
+ * Live readouts: a quaternion in the lecture's order (q0 first, the scalar), and a 3×3 matrix with
+ * its rotation checks, R Rᵀ = I and det R = 1, which turn red when they fail.
+ */
+import type { ReadonlyMat3, ReadonlyQuat } from 'gl-matrix';
+import { determinant, orthogonalityError } from '../../math';
+import { h } from '../dom';
+import { formatNumber } from '../format';
+import { onPreferencesChange } from '../preferences';
+import { t } from '../strings';
+
+/** q = q0 + q1 i + q2 j + q3 k, shown with the scalar first and saying so. */
+export class QuaternionReadout {
+  readonly element: HTMLElement;
+  private readonly cells: HTMLElement[];
+  private readonly caption: HTMLElement;
+  private value: ReadonlyQuat = [0, 0, 0, 1];
+  private readonly unsubscribe: () => void;
+
+  constructor(private readonly digits = 4) {
+    const names = ['q0', 'q1', 'q2', 'q3'];
+    const units = ['', 'i', 'j', 'k'];
+    this.cells = names.map(() => h('span', { className: 'value' }));
+    this.caption = h('span', { className: 'readout-caption' });
+    this.element = h(
+      'figure',
+      { className: 'readout quaternion-readout' },
+      h(
+        'div',
+        { className: 'quaternion-terms' },
+        ...names.map((name, i) =>
+          h(
+            'span',
+            { className: 'term' },
+            h('span', { className: 'name' }, name),
+            this.cells[i] as HTMLElement,
+            units[i] ? h('span', { className: 'unit' }, units[i] as string) : null,
+          ),
+        ),
+      ),
+      h('figcaption', {}, this.caption),
+    );
+    this.unsubscribe = onPreferencesChange(() => this.render());
+    this.render();
+  }
+
+  /** Takes gl-matrix order [x, y, z, w]; shows w first. */
+  set(q: ReadonlyQuat): void {
+    this.value = q;
+    this.render();
+  }
+
+  /** The text a screen reader would hear, for the demo's polite summary. */
+  summary(): string {
+    const [x, y, z, w] = [this.value[0], this.value[1], this.value[2], this.value[3]];
+    return `q = ${[w, x, y, z].map((c) => formatNumber(c, 3)).join('; ')}`;
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+  }
+
+  private render(): void {
+    const order = [this.value[3], this.value[0], this.value[1], this.value[2]];
+    order.forEach((c, i) => {
+      (this.cells[i] as HTMLElement).textContent = formatNumber(c, this.digits);
+    });
+    this.caption.textContent = t('quaternionOrder');
+  }
+}
+
+/** A 3×3 matrix (column-major in memory, shown in rows) with live rotation checks. */
+export class MatrixReadout {
+  readonly element: HTMLElement;
+  private readonly cells: HTMLElement[] = [];
+  private readonly orthogonality: HTMLElement;
+  private readonly det: HTMLElement;
+  private readonly verdict: HTMLElement;
+  private value: ReadonlyMat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+  private readonly unsubscribe: () => void;
+
+  /** `showEntries: false` keeps only the checks (when the entries are shown elsewhere). */
+  constructor(
+    private readonly digits = 3,
+    { showEntries = true } = {},
+  ) {
+    const grid = h('div', { className: 'matrix-grid', role: 'table' });
+    for (let r = 0; r < 3; r++) {
+      const row = h('div', { role: 'row', className: 'matrix-row' });
+      for (let c = 0; c < 3; c++) {
+        const cell = h('span', { role: 'cell', className: 'value' });
+        this.cells[3 * c + r] = cell;
+        row.append(cell);
+      }
+      grid.append(row);
+    }
+    this.orthogonality = h('span', { className: 'check' });
+    this.det = h('span', { className: 'check' });
+    this.verdict = h('span', { className: 'verdict' });
+    this.element = h(
+      'figure',
+      { className: 'readout matrix-readout' },
+      showEntries ? h('div', { className: 'matrix-brackets' }, grid) : null,
+      h('figcaption', {}, this.orthogonality, this.det, this.verdict),
+    );
+    this.unsubscribe = onPreferencesChange(() => this.render());
+    this.render();
+  }
+
+  set(m: ReadonlyMat3): void {
+    this.value = m;
+    this.render();
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+  }
+
+  private render(): void {
+    for (let i = 0; i < 9; i++) {
+      (this.cells[i] as HTMLElement).textContent = formatNumber(
+        this.value[i] as number,
+        this.digits,
+      );
+    }
+    const error = orthogonalityError(this.value);
+    const det = determinant(this.value);
+    const orthogonal = error < 1e-6;
+    const unitDeterminant = Math.abs(det - 1) < 1e-6;
+    this.orthogonality.textContent = t('orthogonalityError', { value: formatError(error) });
+    this.orthogonality.classList.toggle('bad', !orthogonal);
+    this.det.textContent = t('determinant', { value: formatNumber(det, 4) });
+    this.det.classList.toggle('bad', !unitDeterminant);
+    this.verdict.textContent =
+      orthogonal && unitDeterminant ? `✓ ${t('isRotation')}` : `✗ ${t('notRotation')}`;
+    this.verdict.classList.toggle('bad', !(orthogonal && unitDeterminant));
+  }
+}
+
+/**
+ * The size of ‖R Rᵀ − I‖: below 1e-12 it is rounding, shown as "≈ 0 (< 10⁻¹²)" rather than a noisy
+ * 2·10⁻¹⁶ that changes with every edit; larger errors in scientific notation or decimals.
+ */
+function formatError(value: number): string {
+  if (value < 1e-12) return '≈ 0 (< 10⁻¹²)';
+  if (value < 1e-3) {
+    const [mantissa, exponent] = value.toExponential(1).split('e');
+    const superscript = String(Number(exponent))
+      .replace('-', '⁻')
+      .replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)] as string);
+    return `${formatNumber(Number(mantissa), 1)}·10${superscript}`;
+  }
+  return formatNumber(value, 4);
+}

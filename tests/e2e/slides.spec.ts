@@ -1,0 +1,180 @@
+/**
+ * Every slide of the manifest, through the shell: it renders and draws, navigates by keys and
+ * swipes, speaks both languages, embeds, keeps its state in the URL, survives bad URLs, and passes
+ * axe-core.
+ */
+import AxeBuilder from '@axe-core/playwright';
+import { expect, test, type Page } from '@playwright/test';
+import { slides } from '../../src/slides/manifest';
+import { watchConsole } from './console';
+import { distinctColours } from './pixels';
+
+const path = (slug: string, query = '') => `./slides/${slug}/${query}`;
+
+async function openSlide(page: Page, slug: string, query = ''): Promise<string[]> {
+  const problems = watchConsole(page);
+  await page.goto(path(slug, query));
+  await expect(page.locator('.stage-canvas')).toBeVisible();
+  return problems;
+}
+
+for (const [index, slide] of slides.entries()) {
+  test.describe(`slide ${index + 1}: ${slide.slug}`, () => {
+    test('renders its title, text and a drawn canvas, with no console error or warning', async ({
+      page,
+    }) => {
+      const problems = await openSlide(page, slide.slug);
+      await expect(page.locator('h1 [data-lang="pt"]')).toHaveText(slide.title.pt);
+      await expect(page.locator('.slide-text [data-lang="pt"]')).toBeVisible();
+      await expect(page.locator('.slide-text [data-lang="en"]')).toBeHidden();
+      await expect(page.locator('.slide-text .katex').first()).toBeVisible();
+      await expect
+        .poll(() => distinctColours(page, page.locator('.stage-canvas')))
+        .toBeGreaterThan(12);
+      await expect(page.locator('body')).not.toContainText('NaN');
+      expect(problems).toEqual([]);
+    });
+
+    test('goes to the next and previous slide with the keys, but not from a field', async ({
+      page,
+    }) => {
+      await openSlide(page, slide.slug);
+      const next = slides[index + 1];
+      const previous = slides[index - 1];
+      // A key typed into a field is the field's.
+      await page.locator('.demo-controls input[type="text"]').first().press('ArrowRight');
+      expect(new URL(page.url()).pathname).toContain(`/slides/${slide.slug}/`);
+      if (next) {
+        await page.locator('h1').click();
+        await page.keyboard.press('ArrowRight');
+        await page.waitForURL(`**/slides/${next.slug}/**`);
+        await page.keyboard.press('PageUp');
+        await page.waitForURL(`**/slides/${slide.slug}/**`);
+      }
+      if (previous) {
+        await page.locator('h1').click();
+        await page.keyboard.press('PageUp');
+        await page.waitForURL(`**/slides/${previous.slug}/**`);
+      }
+    });
+
+    test('a swipe goes to the neighbouring slide', async ({ page }) => {
+      await openSlide(page, slide.slug);
+      const target = slides[index + 1] ?? slides[index - 1];
+      if (!target) return;
+      const direction = slides[index + 1] ? -1 : 1;
+      await page.evaluate((dx) => {
+        const at = (type: string, x: number) =>
+          document.querySelector('.slide-text')?.dispatchEvent(
+            new PointerEvent(type, {
+              bubbles: true,
+              pointerType: 'touch',
+              clientX: x,
+              clientY: 300,
+            }),
+          );
+        at('pointerdown', 400);
+        at('pointerup', 400 + dx * 200);
+      }, direction);
+      await page.waitForURL(`**/slides/${target.slug}/**`);
+    });
+
+    test('speaks English with ?lang=en, and the switch is remembered', async ({ page }) => {
+      await openSlide(page, slide.slug, '?lang=en');
+      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+      await expect(page.locator('h1 [data-lang="en"]')).toHaveText(slide.title.en);
+      await expect(page.locator('h1 [data-lang="pt"]')).toBeHidden();
+      await expect(page).toHaveTitle(new RegExp(`^${slide.title.en}`));
+      await expect(page.locator('.demo-controls')).not.toContainText(/[ãõçê]/);
+      await page.getByRole('button', { name: 'PT', exact: true }).click();
+      await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
+      await page.goto(path(slide.slug));
+      await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
+      await page.getByRole('button', { name: 'EN', exact: true }).click();
+      await page.goto(path(slide.slug));
+      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+    });
+
+    test('?embed=1 shows the demo alone', async ({ page }) => {
+      await openSlide(page, slide.slug, '?embed=1');
+      for (const hidden of ['.slide-header', '.slide-text', '.slide-nav', '.slide-footer', 'h1']) {
+        await expect(page.locator(hidden)).toBeHidden();
+      }
+      await expect(page.locator('.demo-controls')).toBeVisible();
+      await expect(page.locator('.open-lesson')).toBeVisible();
+      await expect
+        .poll(() => distinctColours(page, page.locator('.stage-canvas')))
+        .toBeGreaterThan(12);
+    });
+
+    test('a copied link reopens to the same readout', async ({ page, context }) => {
+      await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+      await openSlide(page, slide.slug);
+      const field = page.locator('.demo-controls input[type="text"]').first();
+      await field.fill('12,5');
+      await field.press('Enter');
+      await expect.poll(() => new URL(page.url()).search).not.toBe('');
+      const readout = await page.locator('.demo-side').innerText();
+      await page.getByRole('button', { name: 'Copiar link' }).click();
+      await expect(page.locator('.action-status')).toHaveText('Link copiado');
+      const copied = await page.evaluate(() => navigator.clipboard.readText());
+      const other = await context.newPage();
+      await other.goto(copied);
+      await expect(other.locator('.stage-canvas')).toBeVisible();
+      await expect.poll(() => other.locator('.demo-side').innerText()).toBe(readout);
+    });
+
+    test('malformed URL values show a notice and a sane state', async ({ page }) => {
+      const problems = await openSlide(
+        page,
+        slide.slug,
+        '?zzz=1&j1=abc&q=0,0,0,0&seq=QQQ&el=1e999&frames=maybe',
+      );
+      await expect(page.locator('.url-notice')).toBeVisible();
+      await expect(page.locator('.url-notice li').first()).toBeVisible();
+      await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined/);
+      await expect
+        .poll(() => distinctColours(page, page.locator('.stage-canvas')))
+        .toBeGreaterThan(12);
+      expect(problems).toEqual([]);
+    });
+
+    test('present mode: f fills the screen with the slide, Esc leaves', async ({ page }) => {
+      await openSlide(page, slide.slug);
+      await page.locator('h1').click();
+      await page.keyboard.press('f');
+      await expect(page.locator('html')).toHaveClass(/presenting/);
+      await expect(page.locator('.slide-text')).toBeHidden();
+      await page.keyboard.press('Escape');
+      await expect(page.locator('html')).not.toHaveClass(/presenting/);
+    });
+
+    test('has no accessibility violations (axe-core), in both languages', async ({ page }) => {
+      for (const lang of ['pt', 'en']) {
+        await openSlide(page, slide.slug, `?lang=${lang}`);
+        const results = await new AxeBuilder({ page }).analyze();
+        expect(results.violations.map((v) => `${v.id}: ${v.help} (${v.nodes.length})`)).toEqual([]);
+      }
+    });
+  });
+}
+
+test('the <rotation-demo> element shows a demo on a plain page', async ({ page }) => {
+  const problems = watchConsole(page);
+  await page.goto('./tests/e2e/harness/embed.html');
+  const frame = page.frameLocator('rotation-demo:not(#bad) iframe');
+  await expect(frame.locator('.stage-canvas')).toBeVisible();
+  await expect(frame.locator('html')).toHaveAttribute('lang', 'en');
+  await expect(frame.locator('.slide-text')).toBeHidden();
+  await expect(frame.locator('.angle-number').first()).toHaveValue('45.0');
+  await expect(page.locator('#bad [role="alert"]')).toContainText('slide attribute');
+  // The iframe grew to the height the demo reported.
+  await expect
+    .poll(() =>
+      page
+        .locator('rotation-demo:not(#bad) iframe')
+        .evaluate((f) => f.getBoundingClientRect().height),
+    )
+    .not.toBe(560);
+  expect(problems).toEqual([]);
+});

@@ -1,0 +1,503 @@
+import fc from 'fast-check';
+import { describe, expect, expectTypeOf, it } from 'vitest';
+import { EULER_SEQUENCES } from '../../../src/math';
+import {
+  angle,
+  boolean,
+  choice,
+  defineState,
+  integer,
+  mergeSearch,
+  number,
+  quaternion,
+  RESERVED_KEYS,
+  vector3,
+} from '../../../src/ui/url-state';
+import type { Notice, Values } from '../../../src/ui/url-state';
+import { readUrl, writeUrl } from '../../../src/ui/url-state-dom';
+
+const RUNS = { numRuns: 1000 };
+
+const state = defineState({
+  alpha: angle({ default: 0, min: -Math.PI, max: Math.PI }),
+  spin: angle({ default: Math.PI / 2 }),
+  t: number({ min: 0, max: 1, default: 0.5 }),
+  speed: number({ min: -10, max: 10, default: 1, step: 0.01 }),
+  count: integer({ min: 1, max: 12, default: 3 }),
+  grid: boolean({ default: true }),
+  seq: choice(EULER_SEQUENCES, 'ZYX'),
+  q: quaternion({ default: [0, 0, 0, 1] }),
+  axis: vector3({ default: [0, 0, 1], min: -1, max: 1 }),
+  offset: vector3({ default: [0, 0, 0] }),
+});
+type S = typeof state.schema;
+
+const kinds = (notices: Notice[]) => notices.map((n) => `${n.key}:${n.kind}`);
+
+describe('types', () => {
+  it('infers the values from the schema', () => {
+    const { values } = state.parse('');
+    expectTypeOf(values.alpha).toEqualTypeOf<number>();
+    expectTypeOf(values.grid).toEqualTypeOf<boolean>();
+    expectTypeOf(values.seq).toEqualTypeOf<(typeof EULER_SEQUENCES)[number]>();
+    expectTypeOf(values.q).toEqualTypeOf<readonly [number, number, number, number]>();
+    expectTypeOf(values.axis).toEqualTypeOf<readonly [number, number, number]>();
+  });
+});
+
+describe('parse', () => {
+  it('gives the defaults for an empty query, with or without ?', () => {
+    for (const search of ['', '?', '?&&', '#hash']) {
+      const { values, notices } = state.parse(search);
+      expect(values).toEqual(state.defaults);
+      expect(notices).toEqual([]);
+    }
+  });
+
+  it('reads every field type', () => {
+    const { values, notices } = state.parse(
+      '?alpha=90&spin=-45.5&t=0.25&speed=-2.5&count=7&grid=0&seq=xyz&q=0,0,1,0&axis=1,0,0&offset=1e3,-2,.5',
+    );
+    expect(notices).toEqual([]);
+    expect(values.alpha).toBeCloseTo(Math.PI / 2, 15);
+    expect(values.spin).toBeCloseTo((-45.5 * Math.PI) / 180, 15);
+    expect(values).toMatchObject({
+      t: 0.25,
+      speed: -2.5,
+      count: 7,
+      grid: false,
+      seq: 'xyz',
+      q: [0, 0, 1, 0],
+      axis: [1, 0, 0],
+      offset: [1000, -2, 0.5],
+    });
+  });
+
+  it('reads booleans as 1/0/true/false in any case', () => {
+    for (const [raw, value] of [
+      ['1', true],
+      ['true', true],
+      ['TRUE', true],
+      ['0', false],
+      ['False', false],
+    ] as const) {
+      expect(state.parse(`grid=${raw}`).values.grid).toBe(value);
+    }
+    const { values, notices } = state.parse('grid=yes');
+    expect(values.grid).toBe(true);
+    expect(kinds(notices)).toEqual(['grid:invalid']);
+  });
+
+  it('reads angle suffixes: deg, ° and rad', () => {
+    expect(state.parse('alpha=90deg').values.alpha).toBeCloseTo(Math.PI / 2, 15);
+    expect(state.parse('alpha=90%C2%B0').values.alpha).toBeCloseTo(Math.PI / 2, 15);
+    expect(state.parse('alpha=1.5rad').values.alpha).toBe(1.5);
+  });
+
+  it('accepts ±180° exactly, without a notice', () => {
+    for (const raw of ['180', '-180']) {
+      const { values, notices } = state.parse(`alpha=${raw}`);
+      expect(Math.abs(values.alpha)).toBe(Math.PI);
+      expect(notices).toEqual([]);
+    }
+  });
+
+  it('clamps out-of-range values and says so', () => {
+    const { values, notices } = state.parse('alpha=200&t=-3&count=99&axis=2,-5,0.5');
+    expect(values.alpha).toBe(Math.PI);
+    expect(values.t).toBe(0);
+    expect(values.count).toBe(12);
+    expect(values.axis).toEqual([1, -1, 0.5]);
+    expect(kinds(notices)).toEqual(['alpha:clamped', 't:clamped', 'count:clamped', 'axis:clamped']);
+    const alpha = notices[0]!;
+    expect(alpha.raw).toBe('200');
+    expect(alpha.message.pt).toBe(
+      'O valor "200" do parâmetro "alpha" está fora do intervalo (entre -180° e 180°) e foi ajustado para 180°.',
+    );
+    expect(alpha.message.en).toBe(
+      'The value "200" of parameter "alpha" is out of range (between -180° and 180°) and was clamped to 180°.',
+    );
+  });
+
+  it.each([
+    'NaN',
+    'Infinity',
+    '-Infinity',
+    '1e999',
+    '',
+    ' ',
+    'abc',
+    '0x10',
+    '1,5',
+    '1.2.3',
+    '--1',
+    '1e',
+  ])('rejects %j for a number, keeping the default', (raw) => {
+    const { values, notices } = state.parse(
+      `t=${encodeURIComponent(raw)}&count=${encodeURIComponent(raw)}`,
+    );
+    expect(values.t).toBe(0.5);
+    expect(values.count).toBe(3);
+    expect(kinds(notices)).toEqual(['t:invalid', 'count:invalid']);
+    expect(notices[0]!.raw).toBe(raw);
+  });
+
+  it('explains an invalid value in both languages', () => {
+    const [notice] = state.parse('t=abc').notices;
+    expect(notice!.message.pt).toBe(
+      'O valor "abc" do parâmetro "t" não é válido: esperava um número entre 0 e 1. Usei o valor padrão (0.5).',
+    );
+    expect(notice!.message.en).toBe(
+      'The value "abc" of parameter "t" is not valid: expected a number between 0 and 1. Using the default (0.5).',
+    );
+    expect(state.parse('t=').notices[0]!.message.pt).toMatch(/^O parâmetro "t" está vazio/);
+    expect(state.parse('t=0,5').notices[0]!.message.pt).toContain(
+      'Use ponto como separador decimal',
+    );
+    expect(state.parse('seq=XYZX').notices[0]!.message.en).toContain('one of: XYZ, XZY');
+    expect(state.parse('seq=Zyx').notices[0]!.message.en).toContain('did you mean ZYX or zyx?');
+  });
+
+  it('rejects non-integers for an integer field', () => {
+    expect(state.parse('count=2.5').values.count).toBe(3);
+    expect(state.parse('count=2.0').values.count).toBe(2);
+    expect(state.parse('count=1e1').values.count).toBe(10);
+  });
+
+  it('matches choices exactly', () => {
+    expect(state.parse('seq=XYZ').values.seq).toBe('XYZ');
+    expect(state.parse('seq=xyz').values.seq).toBe('xyz');
+    const { values, notices } = state.parse('seq=XQZ');
+    expect(values.seq).toBe('ZYX');
+    expect(kinds(notices)).toEqual(['seq:invalid']);
+  });
+
+  it('normalizes quaternions, saying so unless |q| was already 1', () => {
+    const { values, notices } = state.parse('q=1,1,1,1');
+    expect(values.q).toEqual([0.5, 0.5, 0.5, 0.5]);
+    expect(kinds(notices)).toEqual(['q:normalized']);
+    expect(notices[0]!.message.pt).toBe(
+      'O quatérnio "1,1,1,1" do parâmetro "q" não tinha norma 1 (tinha 2) e foi normalizado.',
+    );
+    const rounded = state.parse('q=0.7071068,0,0,0.7071068');
+    expect(rounded.notices).toEqual([]);
+    expect(Math.hypot(...rounded.values.q)).toBeCloseTo(1, 15);
+    expect(state.parse('q=0,0,0,-2').values.q).toEqual([0, 0, 0, -1]);
+    expect(state.parse('q=1e-320,0,0,0').values.q).toEqual([1, 0, 0, 0]);
+  });
+
+  it('rejects the zero quaternion and malformed ones', () => {
+    for (const raw of [
+      '0,0,0,0',
+      '-0,0,0,0',
+      '1,0,0',
+      '1,0,0,0,0',
+      '1,0,0,NaN',
+      '1,0,0,1e999',
+      '1;0;0;0',
+    ]) {
+      const { values, notices } = state.parse(`q=${raw}`);
+      expect(values.q).toEqual([0, 0, 0, 1]);
+      expect(kinds(notices)).toEqual(['q:invalid']);
+    }
+    expect(state.parse('q=0,0,0,0').notices[0]!.message.en).toContain(
+      'The zero quaternion is not a rotation.',
+    );
+  });
+
+  it('reports unknown keys, once each, and ignores the reserved ones silently', () => {
+    const { values, notices } = state.parse('?foo=1&lang=en&embed=1&units=rad&foo=2&t=0.1&Alpha=3');
+    expect(values.t).toBe(0.1);
+    expect(kinds(notices)).toEqual(['foo:unknown', 'Alpha:unknown']);
+    expect(notices[0]).toEqual({
+      key: 'foo',
+      kind: 'unknown',
+      raw: '2',
+      message: {
+        pt: 'O parâmetro "foo" não é conhecido e foi ignorado.',
+        en: 'The parameter "foo" is not known and was ignored.',
+      },
+    });
+  });
+
+  it('does not mistake Object.prototype names for fields', () => {
+    const { values, notices } = state.parse(
+      'constructor=1&__proto__=2&toString=3&hasOwnProperty=4',
+    );
+    expect(values).toEqual(state.defaults);
+    expect(notices.map((n) => n.kind)).toEqual(['unknown', 'unknown', 'unknown', 'unknown']);
+  });
+
+  it('lets the last of repeated keys win', () => {
+    expect(state.parse('t=0.1&t=0.2').values.t).toBe(0.2);
+    const { values, notices } = state.parse('t=0.1&t=oops');
+    expect(values.t).toBe(0.5);
+    expect(kinds(notices)).toEqual(['t:invalid']);
+    expect(state.parse('t=oops&t=0.3').notices).toEqual([]);
+  });
+
+  it('reads -0 as 0 and + as a space', () => {
+    expect(Object.is(state.parse('t=-0').values.t, 0)).toBe(true);
+    expect(state.parse('speed=+2').values.speed).toBe(2);
+    expect(state.parse('speed=%2B2').values.speed).toBe(2);
+  });
+});
+
+describe('serialize', () => {
+  it('writes nothing for the defaults, and only the keys that differ, in schema order', () => {
+    expect(state.serialize(state.defaults)).toBe('');
+    expect(state.serialize({})).toBe('');
+    expect(state.serialize({ ...state.defaults, seq: 'xyz', alpha: Math.PI / 6 })).toBe(
+      'alpha=30&seq=xyz',
+    );
+  });
+
+  it('writes canonical, short forms', () => {
+    expect(
+      state.serialize({
+        alpha: 1,
+        t: 0.1 + 0.2,
+        speed: 0.1 + 0.2,
+        count: 5,
+        grid: false,
+        q: [0, 0, Math.SQRT1_2, Math.SQRT1_2],
+        axis: [-0, 1, 0],
+      }),
+    ).toBe(
+      'alpha=57.2958&t=0.30000000000000004&speed=0.3&count=5&grid=0&q=0,0,0.707107,0.707107&axis=0,1,0',
+    );
+  });
+
+  it('writes invalid values as the default (so never NaN)', () => {
+    expect(
+      state.serialize({
+        alpha: NaN,
+        t: Infinity,
+        count: 2.5,
+        q: [0, 0, 0, 0],
+        axis: [NaN, 0, 0],
+        seq: 'nope' as 'XYZ',
+      }),
+    ).toBe('');
+  });
+
+  it('normalizes a quaternion before writing it', () => {
+    expect(state.serialize({ q: [0, 0, 0, 2] })).toBe('');
+    expect(state.serialize({ q: [0, 0, 2, 0] })).toBe('q=0,0,1,0');
+  });
+});
+
+/* Arbitrary values within the schema's ranges. */
+const scalar = (min: number, max: number) => fc.double({ min, max, noNaN: true });
+const unitQuat = fc
+  .tuple(scalar(-1, 1), scalar(-1, 1), scalar(-1, 1), scalar(-1, 1))
+  .filter((q) => Math.hypot(...q) > 1e-3)
+  .map((q) => {
+    const n = Math.hypot(...q);
+    return q.map((c) => c / n) as unknown as readonly [number, number, number, number];
+  });
+const vec = (limit: number) =>
+  fc.tuple(scalar(-limit, limit), scalar(-limit, limit), scalar(-limit, limit));
+const valuesArb: fc.Arbitrary<Values<S>> = fc.record({
+  alpha: scalar(-Math.PI, Math.PI),
+  spin: scalar(-1e4, 1e4),
+  t: scalar(0, 1),
+  speed: scalar(-10, 10),
+  count: fc.integer({ min: 1, max: 12 }),
+  grid: fc.boolean(),
+  seq: fc.constantFrom(...EULER_SEQUENCES),
+  q: unitQuat,
+  axis: vec(1),
+  offset: vec(1e6),
+});
+
+describe('round trip', () => {
+  it('parse(serialize(v)) gives v back (exactly where the URL form is exact) with no notices', () => {
+    fc.assert(
+      fc.property(valuesArb, (v) => {
+        const { values, notices } = state.parse(state.serialize(v));
+        expect(notices).toEqual([]);
+        // Angles: 4 decimals of a degree.
+        expect(Math.abs(values.alpha - v.alpha)).toBeLessThanOrEqual(
+          0.00005 * (Math.PI / 180) + 1e-15,
+        );
+        expect(Math.abs(values.spin - v.spin)).toBeLessThanOrEqual(
+          0.00005 * (Math.PI / 180) + 1e-12,
+        );
+        // Unstepped numbers and vectors: exact (but -0 reads as 0).
+        expect(values.t).toBe(v.t + 0);
+        expect(values.offset).toEqual(v.offset.map((c) => c + 0));
+        expect(values.axis).toEqual(v.axis.map((c) => c + 0));
+        // step 0.01: two decimals.
+        expect(Math.abs(values.speed - v.speed)).toBeLessThanOrEqual(0.005 + 1e-12);
+        expect(values.count).toBe(v.count);
+        expect(values.grid).toBe(v.grid);
+        expect(values.seq).toBe(v.seq);
+        // Quaternions: 6 decimals, then normalized.
+        values.q.forEach((c, i) => expect(Math.abs(c - v.q[i]!)).toBeLessThan(2e-6));
+        expect(Math.hypot(...values.q)).toBeCloseTo(1, 14);
+      }),
+      RUNS,
+    );
+  });
+
+  it('serialize(parse(s)) is a fixed point: the URL does not drift', () => {
+    // Quaternions are left out: renormalizing 6-decimal components can move the last digit once.
+    const { q, ...rest } = state.schema;
+    expect(q.type).toBe('quaternion');
+    const noQuat = defineState(rest);
+    fc.assert(
+      fc.property(valuesArb, ({ q: _ignored, ...v }) => {
+        const once = noQuat.serialize(v);
+        const twice = noQuat.serialize(noQuat.parse(once).values);
+        expect(twice).toBe(once);
+      }),
+      RUNS,
+    );
+  });
+});
+
+describe('quaternion URL form', () => {
+  it('settles after one rewrite (renormalizing can move the 6th decimal once)', () => {
+    const q = defineState({ q: quaternion({ default: [0, 0, 0, 1] }) });
+    fc.assert(
+      fc.property(unitQuat, (value) => {
+        const once = q.serialize({ q: value });
+        const twice = q.serialize(q.parse(once).values);
+        expect(q.serialize(q.parse(twice).values)).toBe(twice);
+      }),
+      RUNS,
+    );
+  });
+});
+
+describe('never throws, never NaN', () => {
+  const anyChar = fc.integer({ min: 0, max: 0xffff }).map((c) => String.fromCharCode(c));
+  const nasty = fc.oneof(
+    fc.string(),
+    fc.string({ unit: anyChar }),
+    fc.constantFrom(
+      'NaN',
+      'Infinity',
+      '-Infinity',
+      '1e999',
+      '-1e999',
+      '',
+      '%',
+      '%zz',
+      '%E0%A4%A',
+      '0,0,0,0',
+      '1,1,1,1',
+      '-0',
+      '1e-400',
+      '180',
+      'rad',
+      '°',
+    ),
+    fc.double().map(String),
+    fc.array(fc.double().map(String), { minLength: 1, maxLength: 5 }).map((a) => a.join(',')),
+  );
+  const key = fc.oneof(
+    fc.constantFrom(...Object.keys(state.schema), ...RESERVED_KEYS, '__proto__', 'constructor', ''),
+    fc.string(),
+  );
+
+  function checkSane(search: string) {
+    const { values, notices } = state.parse(search);
+    const numbers = [
+      values.alpha,
+      values.spin,
+      values.t,
+      values.speed,
+      values.count,
+      ...values.q,
+      ...values.axis,
+      ...values.offset,
+    ];
+    for (const x of numbers) expect(Number.isFinite(x)).toBe(true);
+    expect(Math.abs(values.alpha)).toBeLessThanOrEqual(Math.PI);
+    expect(values.t >= 0 && values.t <= 1).toBe(true);
+    expect(Number.isInteger(values.count)).toBe(true);
+    expect(typeof values.grid).toBe('boolean');
+    expect(EULER_SEQUENCES).toContain(values.seq);
+    expect(Math.hypot(...values.q)).toBeCloseTo(1, 12);
+    for (const n of notices) {
+      expect(n.message.pt.length).toBeGreaterThan(0);
+      expect(n.message.en.length).toBeGreaterThan(0);
+    }
+    // And what it parsed serializes to something that parses without notices.
+    expect(state.parse(state.serialize(values)).notices).toEqual([]);
+  }
+
+  it('survives arbitrary strings', () => {
+    fc.assert(
+      fc.property(
+        fc.oneof(fc.string(), fc.string({ unit: anyChar }), fc.string({ unit: 'binary' })),
+        checkSane,
+      ),
+      RUNS,
+    );
+  });
+
+  it('survives arbitrary key/value pairs', () => {
+    fc.assert(
+      fc.property(fc.array(fc.tuple(key, nasty), { maxLength: 12 }), (pairs) => {
+        checkSane(new URLSearchParams(pairs).toString());
+        // Hand-built, without escaping: raw '&', '=', '%', '#' land in the query.
+        checkSane(pairs.map(([k, v]) => `${k}=${v}`).join('&'));
+      }),
+      RUNS,
+    );
+  });
+
+  it('survives non-string input from untyped callers', () => {
+    expect(state.parse(undefined as unknown as string).values).toEqual(state.defaults);
+  });
+});
+
+describe('defineState', () => {
+  it('refuses reserved keys and invalid defaults (programming errors)', () => {
+    expect(() => defineState({ lang: boolean({ default: true }) } as never)).toThrow(/reserved/);
+    expect(() => number({ min: 0, max: 1, default: 2 })).toThrow(RangeError);
+    expect(() => number({ min: 1, max: 0, default: 0 })).toThrow(RangeError);
+    expect(() => integer({ min: 0, max: 5, default: 1.5 })).toThrow(RangeError);
+    expect(() => choice(['a', 'b'], 'c' as 'a')).toThrow(RangeError);
+    expect(() => quaternion({ default: [0, 0, 0, 0] })).toThrow(RangeError);
+    expect(() => angle({ default: 4, max: Math.PI })).toThrow(RangeError);
+  });
+
+  it('normalizes a quaternion default', () => {
+    expect(quaternion({ default: [0, 0, 0, 3] }).default).toEqual([0, 0, 0, 1]);
+  });
+});
+
+describe('mergeSearch and writeUrl', () => {
+  it('keeps the reserved keys of the current URL, drops the rest', () => {
+    expect(mergeSearch('?lang=en&alpha=10&foo=1&embed=1', 'alpha=20')).toBe(
+      '?lang=en&embed=1&alpha=20',
+    );
+    expect(mergeSearch('?alpha=10', '')).toBe('');
+    expect(mergeSearch('', 'q=0,0,1,0')).toBe('?q=0,0,1,0');
+  });
+
+  it('replaces the URL through history.replaceState, keeping path and hash', () => {
+    const calls: string[] = [];
+    const win = {
+      location: { href: 'https://example.org/slides/euler/?lang=en&alpha=10&units=rad#demo' },
+      history: {
+        state: { slide: 3 },
+        replaceState(data: unknown, _unused: string, url?: string | URL | null) {
+          expect(data).toEqual({ slide: 3 });
+          calls.push(String(url));
+        },
+      },
+    };
+    expect(readUrl(state, win).values.alpha).toBeCloseTo(Math.PI / 18, 15);
+    writeUrl(state, { ...state.defaults, seq: 'XYZ' }, win);
+    expect(calls).toEqual(['/slides/euler/?lang=en&units=rad&seq=XYZ#demo']);
+    // No call when nothing would change.
+    win.location.href = `https://example.org${calls[0]!}`;
+    writeUrl(state, { seq: 'XYZ' }, win);
+    expect(calls).toHaveLength(1);
+  });
+});
