@@ -27,6 +27,10 @@ export interface FrameLoopOptions {
   readonly maxPixelRatio?: number;
 }
 
+/**
+ * The canvas must get its size from CSS (a width and a height, or a width and an aspect-ratio): the
+ * drawing buffer follows the displayed size, so a canvas sized only by its buffer would grow.
+ */
 export class FrameLoop {
   /** Frames drawn so far: lets tests and benchmarks check that idle means no drawing. */
   framesDrawn = 0;
@@ -39,6 +43,8 @@ export class FrameLoop {
   private readonly resizeObserver: ResizeObserver | undefined;
   private readonly intersectionObserver: IntersectionObserver | undefined;
   private pixelRatioQuery: MediaQueryList | undefined;
+  /** The displayed size in device pixels, from the ResizeObserver when it reports it exactly. */
+  private devicePixels: { width: number; height: number } | null = null;
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -50,8 +56,16 @@ export class FrameLoop {
     canvas.addEventListener('webglcontextlost', this.onLost);
     canvas.addEventListener('webglcontextrestored', this.onRestored);
     if (typeof ResizeObserver !== 'undefined') {
-      this.resizeObserver = new ResizeObserver(() => this.requestRender());
-      this.resizeObserver.observe(canvas);
+      this.resizeObserver = new ResizeObserver((entries) => {
+        const box = entries[entries.length - 1]?.devicePixelContentBoxSize?.[0];
+        this.devicePixels = box ? { width: box.inlineSize, height: box.blockSize } : null;
+        this.requestRender();
+      });
+      try {
+        this.resizeObserver.observe(canvas, { box: 'device-pixel-content-box' });
+      } catch {
+        this.resizeObserver.observe(canvas);
+      }
     }
     if (typeof IntersectionObserver !== 'undefined') {
       this.intersectionObserver = new IntersectionObserver((entries) => {
@@ -63,6 +77,12 @@ export class FrameLoop {
       this.intersectionObserver.observe(canvas);
     }
     this.watchPixelRatio();
+    if (gl.isContextLost()) {
+      // Lost before we listened: the loss event is gone, so wait for a restore that may come.
+      this.lost = true;
+      this.pending = true;
+      return;
+    }
     scene.setup(gl);
     this.requestRender();
   }
@@ -110,9 +130,21 @@ export class FrameLoop {
 
   /** Matches the drawing buffer to the canvas's displayed size in device pixels. */
   private resize(): void {
-    const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio);
-    const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
-    const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
+    const dpr = window.devicePixelRatio || 1;
+    const ratio = Math.min(dpr, this.maxPixelRatio);
+    // Exact device pixels when the browser reports them (sharp at fractional ratios), scaled down
+    // to the cap; otherwise the CSS size times the ratio.
+    const cssWidth = this.canvas.clientWidth,
+      cssHeight = this.canvas.clientHeight;
+    // Trust the reported device pixels only when they agree with CSS size × ratio (emulated ratios
+    // in test browsers do not always reach them).
+    const reported = this.devicePixels;
+    const exact = reported && Math.abs(reported.width - cssWidth * dpr) <= 1 ? reported : null;
+    const width = Math.max(1, Math.round(exact ? (exact.width * ratio) / dpr : cssWidth * ratio));
+    const height = Math.max(
+      1,
+      Math.round(exact ? (exact.height * ratio) / dpr : cssHeight * ratio),
+    );
     if (this.canvas.width !== width || this.canvas.height !== height) {
       this.canvas.width = width;
       this.canvas.height = height;
@@ -142,9 +174,9 @@ export class FrameLoop {
 
   private readonly onRestored = (): void => {
     if (this.disposed) return;
-    this.lost = false;
-    // Every GL object died with the old context: make them all again.
+    // Every GL object died with the old context: make them all again, then draw.
     this.scene.setup(this.gl);
+    this.lost = false;
     this.requestRender();
   };
 }

@@ -332,7 +332,10 @@ export function mat3FromQuat(out: mat3, q: ReadonlyQuat): mat3 {
     z = q[2],
     w = q[3];
   let lengthSquared = x * x + y * y + z * z + w * w;
-  if (!(lengthSquared > 1e-290 && lengthSquared < 1e290) && lengthSquared !== 0) {
+  if (
+    !(lengthSquared > 1e-290 && lengthSquared < 1e290) &&
+    (x !== 0 || y !== 0 || z !== 0 || w !== 0)
+  ) {
     // |q|² would underflow or overflow: normalize first (exact at any scale).
     normalizeQuat(scratchA, q);
     x = scratchA[0];

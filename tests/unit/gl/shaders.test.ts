@@ -77,6 +77,16 @@ describe('shader errors', () => {
     expect(errorLines('WARNING: 0:2: something\nERROR: 0:9: else')).toEqual([2, 9]);
   });
 
+  it('keep messages that point past the end of the source', () => {
+    const message = formatShaderError(
+      'short.frag',
+      'fragment',
+      "ERROR: 0:9: '' : syntax error",
+      'void main() {}',
+    );
+    expect(message).toContain("ERROR: 0:9: '' : syntax error");
+  });
+
   it('name the shader, number the source and put the message under its line', () => {
     const message = formatShaderError('broken.vert', 'vertex', log, source);
     const lines = message.split('\n');

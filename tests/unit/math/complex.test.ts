@@ -21,6 +21,8 @@ describe('complex numbers', () => {
     expectClose(complexMultiply(c2(), [1, 2], [3, 4]), [-5, 10]);
     expectClose(complexMultiply(c2(), [0, 1], [0, 1]), [-1, 0]); // i² = −1
     expect(complexAbs([3, 4])).toBe(5);
+    // The argument is in (−π, π]: −1 − 0i is at +π, not −π.
+    expect(complexArg([-1, -0])).toBe(Math.PI);
   });
 
   it('multiply lengths and add angles', () => {

@@ -128,6 +128,21 @@ describe('reorthonormalize', () => {
     expect(matrixDistance(fixed, mat3FromQuat(m9(), original))).toBeLessThan(0.05);
   });
 
+  it('works at any scale: a rotation times 1e-16 or 1e10 gives the rotation back', () => {
+    const r = mat3FromQuat(m9(), [0.4, -0.2, 0.5, 0.74]) as Float64Array;
+    for (const scale of [1e-16, 1e-8, 1e10]) {
+      expect(
+        matrixDistance(
+          reorthonormalize(
+            m9(),
+            r.map((v) => v * scale),
+          ),
+          r,
+        ),
+      ).toBeLessThan(1e-12);
+    }
+  });
+
   it('gives the identity for a zero matrix and a rotation for a reflection', () => {
     expectClose(
       reorthonormalize(m9(), m9()),

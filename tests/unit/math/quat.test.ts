@@ -419,6 +419,15 @@ describe('matrices and quaternions', () => {
     );
   });
 
+  it('mat3FromQuat and inverse work for quaternions of any size, tiny or huge', () => {
+    const x90 = mat3FromQuat(new Float64Array(9), [Math.SQRT1_2, 0, 0, Math.SQRT1_2]);
+    for (const s of [1e-170, 1e155]) {
+      expectClose(mat3FromQuat(new Float64Array(9), [s, 0, 0, s]), x90, 1e-15);
+      const inv = inverse(out4(), [s, 0, 0, s]);
+      expectClose(hamilton(out4(), inv, [s, 0, 0, s]), ONE, 1e-14);
+    }
+  });
+
   it('mat3FromQuat treats a non-unit quaternion as its normalized rotation, zero as identity', () => {
     const r = quatFromAxisAngle(out4(), [1, 2, 3], 1);
     expectClose(
