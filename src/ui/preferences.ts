@@ -15,6 +15,7 @@ type Listener = () => void;
 const listeners = new Set<Listener>();
 
 function stored(key: string): string | null {
+  if (typeof localStorage === 'undefined') return null;
   try {
     return localStorage.getItem(key);
   } catch {
@@ -30,36 +31,47 @@ function store(key: string, value: string): void {
   }
 }
 
+function query(key: string): string | null {
+  return typeof location === 'undefined' ? null : new URLSearchParams(location.search).get(key);
+}
+
 function initialLanguage(): Language {
-  const asked = new URLSearchParams(location.search).get('lang');
+  const asked = query('lang');
   if (asked === 'pt' || asked === 'en') return asked;
   return stored(LANG_KEY) === 'en' ? 'en' : 'pt';
 }
 
 function initialUnits(): AngleUnits {
-  const asked = new URLSearchParams(location.search).get('units');
+  const asked = query('units');
   if (asked === 'deg' || asked === 'rad') return asked;
   return stored(UNITS_KEY) === 'rad' ? 'rad' : 'deg';
 }
 
-let language: Language = initialLanguage();
-let units: AngleUnits = initialUnits();
+// Read on first use (so the module also loads where there is no page, as in unit tests).
+let language: Language | undefined;
+let units: AngleUnits | undefined;
 
 function applyLanguage(): void {
-  document.documentElement.lang = language === 'en' ? 'en' : 'pt-BR';
+  if (typeof document !== 'undefined') {
+    document.documentElement.lang = language === 'en' ? 'en' : 'pt-BR';
+  }
 }
-applyLanguage();
 
 export function getLanguage(): Language {
+  if (language === undefined) {
+    language = initialLanguage();
+    applyLanguage();
+  }
   return language;
 }
 
 export function getUnits(): AngleUnits {
+  units ??= initialUnits();
   return units;
 }
 
 export function setLanguage(next: Language): void {
-  if (next === language) return;
+  if (next === getLanguage()) return;
   language = next;
   store(LANG_KEY, next);
   applyLanguage();
@@ -67,7 +79,7 @@ export function setLanguage(next: Language): void {
 }
 
 export function setUnits(next: AngleUnits): void {
-  if (next === units) return;
+  if (next === getUnits()) return;
   units = next;
   store(UNITS_KEY, next);
   for (const listener of listeners) listener();
