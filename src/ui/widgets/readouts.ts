@@ -127,7 +127,9 @@ export class MatrixReadout {
     const det = determinant(this.value);
     const orthogonal = error < 1e-6;
     const unitDeterminant = Math.abs(det - 1) < 1e-6;
-    this.orthogonality.textContent = t('orthogonalityError', { value: formatError(error) });
+    // Below 1e-12 the error is rounding, and its digits change with every edit: say just that.
+    this.orthogonality.textContent =
+      error < 1e-12 ? '‖R Rᵀ − I‖ < 10⁻¹²' : t('orthogonalityError', { value: formatError(error) });
     this.orthogonality.classList.toggle('bad', !orthogonal);
     this.det.textContent = t('determinant', { value: formatNumber(det, 4) });
     this.det.classList.toggle('bad', !unitDeterminant);
@@ -137,12 +139,8 @@ export class MatrixReadout {
   }
 }
 
-/**
- * The size of ‖R Rᵀ − I‖: below 1e-12 it is rounding, shown as "≈ 0 (< 10⁻¹²)" rather than a noisy
- * 2·10⁻¹⁶ that changes with every edit; larger errors in scientific notation or decimals.
- */
+/** The size of ‖R Rᵀ − I‖: small errors in scientific notation, larger ones in decimals. */
 function formatError(value: number): string {
-  if (value < 1e-12) return '≈ 0 (< 10⁻¹²)';
   if (value < 1e-3) {
     const [mantissa, exponent] = value.toExponential(1).split('e');
     const superscript = String(Number(exponent))
