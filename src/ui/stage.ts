@@ -25,8 +25,19 @@ export interface OrbitCamera {
   target: ReadonlyVec3;
 }
 
+/** A text label pinned to a point of the scene (the letters of the axes: colour is not enough). */
+export interface StageLabel {
+  readonly text: string;
+  /** CSS class, e.g. 'axis-x'. */
+  readonly className: string;
+  /** World position, read at every frame. */
+  readonly at: () => ReadonlyVec3;
+}
+
 export interface Stage {
   readonly canvas: HTMLCanvasElement;
+  /** Replaces the labels drawn over the scene. */
+  setLabels(labels: readonly StageLabel[]): void;
   readonly camera: OrbitCamera;
   requestRender(): void;
   /** Frames drawn so far (tests check that idle means none). */
@@ -42,6 +53,20 @@ const MAX_ELEVATION = (85 * Math.PI) / 180;
  * Puts a canvas in `host` and runs `scene` in it. Without WebGL2 the canvas is replaced by a clear
  * message and null is returned.
  */
+/** Labels X, Y, Z at the tips of axis arrows of the given length, placed at `origin`. */
+export function axisLabels(length: number, origin: ReadonlyVec3 = [0, 0, 0]): StageLabel[] {
+  const reach = length * 1.12;
+  return (['x', 'y', 'z'] as const).map((axis, i) => ({
+    text: axis.toUpperCase(),
+    className: `axis-${axis}`,
+    at: () => [
+      origin[0] + (i === 0 ? reach : 0),
+      origin[1] + (i === 1 ? reach : 0),
+      origin[2] + (i === 2 ? reach : 0),
+    ],
+  }));
+}
+
 export function createStage(
   host: HTMLElement,
   label: Bilingual,
@@ -49,8 +74,11 @@ export function createStage(
   camera: OrbitCamera,
 ): Stage | null {
   const canvas = h('canvas', { className: 'stage-canvas', role: 'img' });
+  const overlay = h('div', { className: 'stage-labels', 'aria-hidden': 'true' });
+  const frame = h('div', { className: 'stage-frame' }, canvas, overlay);
   const hint = h('p', { className: 'stage-hint' });
-  host.append(canvas, hint);
+  host.append(frame, hint);
+  let labels: { label: StageLabel; element: HTMLElement }[] = [];
   const renderLabels = () => {
     canvas.setAttribute('aria-label', t(label));
     hint.textContent = t('dragHint');
@@ -76,6 +104,7 @@ export function createStage(
       eye[2] = target[2] + distance * Math.sin(elevation);
       lookAtPerspective(viewProjection, eye, target, frame.width / frame.height);
       scene.draw(context, frame, viewProjection);
+      placeLabels();
     },
   });
 
@@ -111,8 +140,38 @@ export function createStage(
   canvas.addEventListener('pointerup', onUp);
   canvas.addEventListener('pointercancel', onUp);
 
+  // Each label goes where its point projects, in CSS pixels over the canvas.
+  const clip = new Float32Array(4);
+  const placeLabels = () => {
+    for (const { label, element } of labels) {
+      const p = label.at();
+      for (let r = 0; r < 4; r++) {
+        clip[r] =
+          (viewProjection[r] as number) * p[0] +
+          (viewProjection[4 + r] as number) * p[1] +
+          (viewProjection[8 + r] as number) * p[2] +
+          (viewProjection[12 + r] as number);
+      }
+      const w = clip[3] as number;
+      const visible = w > 0;
+      element.hidden = !visible;
+      if (!visible) continue;
+      const x = (((clip[0] as number) / w + 1) / 2) * canvas.clientWidth;
+      const y = ((1 - (clip[1] as number) / w) / 2) * canvas.clientHeight;
+      element.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+    }
+  };
+
   const stage: Stage = {
     canvas,
+    setLabels(next) {
+      labels = next.map((label) => ({
+        label,
+        element: h('span', { className: `stage-label ${label.className}` }, label.text),
+      }));
+      overlay.replaceChildren(...labels.map((l) => l.element));
+      loop.requestRender();
+    },
     camera,
     requestRender: () => loop.requestRender(),
     framesDrawn: () => loop.framesDrawn,

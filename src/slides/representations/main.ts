@@ -37,7 +37,7 @@ import { heading } from '../../ui/localized';
 import { getUnits, onPreferencesChange } from '../../ui/preferences';
 import { parseRotationText } from '../../ui/paste-parse';
 import { mountSlide } from '../../ui/shell';
-import { createStage } from '../../ui/stage';
+import { axisLabels, createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { choice, defineState, quaternion } from '../../ui/url-state';
 import { Choice } from '../../ui/widgets/controls';
@@ -175,6 +175,8 @@ mountSlide((context) => {
       target: [0, 0, 0],
     },
   );
+
+  stage?.setLabels(axisLabels(1.6));
 
   // Euler angles.
   const sequence = new Choice<EulerSequence>(

@@ -9,7 +9,7 @@ import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
 import { heading, legend } from '../../ui/localized';
 import { mountSlide } from '../../ui/shell';
-import { createStage } from '../../ui/stage';
+import { axisLabels, createStage } from '../../ui/stage';
 import { t } from '../../ui/strings';
 import { angle, boolean, defineState } from '../../ui/url-state';
 import { bindUrlState } from '../../ui/demo-state';
@@ -79,6 +79,7 @@ mountSlide((context) => {
     { azimuth: values.az, elevation: values.el, distance: 4.6, target: [0.2, 0, 0.55] },
   );
 
+  stage?.setLabels(axisLabels(0.8, [-1.6, -1.6, 0]));
   const readout = new QuaternionReadout();
   const tipText = h('p', { className: 'readout-line' });
   const composition = h('p', { className: 'readout-line formula-line' });
