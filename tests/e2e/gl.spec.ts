@@ -1,5 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { watchConsole } from './console';
+import { distinctColours } from './pixels';
 import type { GlHarness } from './harness/gl-harness';
 
 const HARNESS = './tests/e2e/harness/gl.html';
@@ -78,6 +79,18 @@ test('the GLSL ES 1.00 twins compile on WebGL1 and draw what the 3.00 shaders dr
   expect(result.linked, result.log).toBe(true);
   expect(result.covered).toBeGreaterThan(0.03);
   expect(result.matching).toBeGreaterThan(0.999);
+});
+
+test('the plot widget draws its series and describes them in text', async ({ page }) => {
+  const problems = await open(page);
+  const result = (await page.evaluate(`(${harness})().plot()`)) as Awaited<
+    ReturnType<GlHarness['plot']>
+  >;
+  expect(result.canvases).toBe(1);
+  expect(result.caption).toBe('Velocidade angular');
+  expect(result.summary).toContain('slerp: de 0,50 a 2,00');
+  await expect.poll(() => distinctColours(page, page.locator('#plot canvas'))).toBeGreaterThan(3);
+  expect(problems).toEqual([]);
 });
 
 test.describe('the WebGL layer', () => {

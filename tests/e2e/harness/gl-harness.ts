@@ -592,7 +592,37 @@ declare global {
   }
 }
 
+/** The shared plot widget, on this page: data in, a drawn chart and a text summary out. */
+async function plot() {
+  const { createPlot } = await import('../../../src/ui/widgets/plot');
+  const chart = await createPlot({
+    title: { pt: 'Velocidade angular', en: 'Angular speed' },
+    x: { pt: 'tempo (s)', en: 'time (s)' },
+    y: { pt: '|ω| (rad/s)', en: '|ω| (rad/s)' },
+    series: [
+      { label: { pt: 'slerp', en: 'slerp' }, color: '#1f5fbf' },
+      { label: { pt: 'SQUAD', en: 'SQUAD' }, color: '#c0392b' },
+    ],
+    marks: [1, 2],
+  });
+  chart.element.id = 'plot';
+  chart.element.style.width = '480px';
+  document.body.prepend(chart.element);
+  const x = Array.from({ length: 61 }, (_, i) => i / 20);
+  chart.setData(x, [
+    x.map((t) => (t < 1 ? 1 : t < 2 ? 2 : 0.5)),
+    x.map((t) => 1 + 0.5 * Math.sin(t)),
+  ]);
+  await new Promise((resolve) => requestAnimationFrame(resolve));
+  return {
+    canvases: chart.element.querySelectorAll('canvas').length,
+    summary: chart.element.querySelector('.visually-hidden')?.textContent ?? '',
+    caption: chart.element.querySelector('figcaption')?.textContent ?? '',
+  };
+}
+
 const harness = {
+  plot,
   feedback,
   renderParity,
   markerPose,

@@ -1,0 +1,138 @@
+/**
+ * A small line plot for the later slides (angular speed over time, error over steps), drawn by
+ * uPlot: a well-kept, ~50 KB charting library that draws on a canvas and stays fast while data
+ * changes every frame. It is loaded on the pages that plot something, not before.
+ *
+ * The canvas is described for screen readers by a text summary (series, ranges) that follows the
+ * data, since a chart alone says nothing to them.
+ */
+import type uPlot from 'uplot';
+import { h } from '../dom';
+import { formatNumber } from '../format';
+import { onPreferencesChange } from '../preferences';
+import { t, type Bilingual } from '../strings';
+
+export interface PlotSeries {
+  readonly label: Bilingual;
+  /** CSS colour of the line. */
+  readonly color: string;
+}
+
+export interface PlotOptions {
+  readonly title: Bilingual;
+  readonly x: Bilingual;
+  readonly y: Bilingual;
+  readonly series: readonly PlotSeries[];
+  readonly height?: number;
+  /** Vertical lines at these x values (e.g. the key times of a spline). */
+  readonly marks?: readonly number[];
+}
+
+export interface Plot {
+  readonly element: HTMLElement;
+  /** x values, then one array of y values per series (same length as x). */
+  setData(x: readonly number[], ys: readonly (readonly number[])[]): void;
+  dispose(): void;
+}
+
+/** Creates the plot once uPlot has loaded (a separate chunk). */
+export async function createPlot(options: PlotOptions): Promise<Plot> {
+  const [{ default: UPlot }] = await Promise.all([
+    import('uplot'),
+    import('uplot/dist/uPlot.min.css'),
+  ]);
+  const figure = h('figure', { className: 'plot' });
+  const caption = h('figcaption', {});
+  const summary = h('p', { className: 'visually-hidden' });
+  const host = h('div', { className: 'plot-canvas', role: 'img' });
+  figure.append(host, caption, summary);
+  let data: uPlot.AlignedData = [[], ...options.series.map(() => [])];
+  const marks = options.marks ?? [];
+
+  const build = () =>
+    new UPlot(
+      {
+        width: Math.max(240, host.clientWidth || 320),
+        height: options.height ?? 180,
+        legend: { show: true },
+        cursor: { drag: { x: false, y: false } },
+        scales: { x: { time: false } },
+        axes: [{ label: t(options.x) }, { label: t(options.y) }],
+        series: [
+          { label: t(options.x) },
+          ...options.series.map((s) => ({ label: t(s.label), stroke: s.color, width: 2 })),
+        ],
+        hooks: {
+          draw: [
+            (u: uPlot) => {
+              const context = u.ctx;
+              context.save();
+              context.strokeStyle = 'rgba(120, 120, 120, 0.6)';
+              context.setLineDash([4, 4]);
+              for (const mark of marks) {
+                const x = u.valToPos(mark, 'x', true);
+                context.beginPath();
+                context.moveTo(x, u.bbox.top);
+                context.lineTo(x, u.bbox.top + u.bbox.height);
+                context.stroke();
+              }
+              context.restore();
+            },
+          ],
+        },
+      },
+      data,
+      host,
+    );
+  let chart = build();
+
+  const describe = () => {
+    caption.textContent = t(options.title);
+    host.setAttribute('aria-label', t(options.title));
+    const x = data[0] as number[];
+    const parts = options.series.map((s, i) => {
+      const ys = (data[i + 1] ?? []) as number[];
+      const finite = ys.filter(Number.isFinite);
+      if (finite.length === 0) return `${t(s.label)}: —`;
+      return t(
+        { pt: '{name}: de {min} a {max}', en: '{name}: from {min} to {max}' },
+        {
+          name: t(s.label),
+          min: formatNumber(Math.min(...finite), 2),
+          max: formatNumber(Math.max(...finite), 2),
+        },
+      );
+    });
+    summary.textContent =
+      x.length > 0
+        ? `${t(options.x)} ${formatNumber(x[0] as number, 2)}–${formatNumber(x[x.length - 1] as number, 2)}. ${parts.join('; ')}.`
+        : '';
+  };
+  describe();
+
+  const resize = new ResizeObserver(() =>
+    chart.setSize({ width: Math.max(240, host.clientWidth), height: options.height ?? 180 }),
+  );
+  resize.observe(host);
+  // uPlot's labels are built in; a new language rebuilds the chart with the same data.
+  const unsubscribe = onPreferencesChange(() => {
+    chart.destroy();
+    chart = build();
+    describe();
+  });
+
+  return {
+    element: figure,
+    setData(x, ys) {
+      data = [Array.from(x), ...ys.map((y) => Array.from(y))];
+      chart.setData(data);
+      describe();
+    },
+    dispose() {
+      unsubscribe();
+      resize.disconnect();
+      chart.destroy();
+      figure.remove();
+    },
+  };
+}
