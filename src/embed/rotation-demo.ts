@@ -5,7 +5,7 @@
  * grows to the height the demo reports.
  *
  * Attributes: `slide` (a slug of the lesson, required), `lang` (pt or en), `units` (deg or rad),
- * `height` (CSS length before the demo reports its own; default 560px), and any of the slide's own
+ * `height` (CSS length before the demo reports its own; default 900px), and any of the slide's own
  * state keys as `data-*` attributes (e.g. `data-j1="45"`).
  */
 const SLUG = /^[a-z0-9]+(-[a-z0-9]+)*$/;
@@ -45,7 +45,7 @@ export class RotationDemo extends HTMLElement {
     const slug = (this.getAttribute('slide') ?? '').trim();
     if (!SLUG.test(slug)) {
       return {
-        error: `rotation-demo: the slide attribute must be a lesson slug such as "gimbal-lock" (got "${slug}").`,
+        error: `rotation-demo: the slide attribute must be a lesson slug such as "rotations" (got "${slug}").`,
       };
     }
     const url = new URL(`slides/${slug}/`, new URL('./', import.meta.url));
@@ -79,8 +79,14 @@ export class RotationDemo extends HTMLElement {
       this.frame.style.display = 'block';
       this.replaceChildren(this.frame);
     }
-    this.frame.title = this.getAttribute('title') ?? `Rotation demo: ${this.getAttribute('slide')}`;
-    this.frame.style.height = this.getAttribute('height') ?? '560px';
+    const slide = this.getAttribute('slide') ?? '';
+    this.frame.title =
+      this.getAttribute('title') ??
+      (this.getAttribute('lang') === 'en'
+        ? `Rotations lesson demo: ${slide}`
+        : `Demonstração da aula de rotações: ${slide}`);
+    // Until the demo reports its height (it does once loaded).
+    if (!this.frame.style.height) this.frame.style.height = this.getAttribute('height') ?? '900px';
     if (this.frame.src !== source.url) this.frame.src = source.url;
   }
 }

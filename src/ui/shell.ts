@@ -41,6 +41,9 @@ export interface MountedSlide {
   readonly demo: Demo;
 }
 
+const PRESENT_KEY = 'lesson.present';
+/** Tall enough for a demo and its controls in an embed of the usual width (about 800 px). */
+const EMBED_HEIGHT = 900;
 const EDITABLE = 'input, select, textarea, [contenteditable=""], [contenteditable="true"]';
 
 /** Builds the shell around the page's demo and starts the demo. */
@@ -305,7 +308,23 @@ function mountNavigation(): () => void {
 /** `f` fills the screen with the slide at projector size; Esc (or `f` again) leaves. */
 function mountPresentMode(): () => void {
   const root = document.documentElement;
+  // Present mode lasts across slides (a teacher goes through them with a clicker): remembered for
+  // this tab. Full screen itself needs a key press on each page, so only the layout carries over.
+  const remember = (on: boolean) => {
+    try {
+      if (on) sessionStorage.setItem(PRESENT_KEY, '1');
+      else sessionStorage.removeItem(PRESENT_KEY);
+    } catch {
+      // Storage disabled: present mode lasts for this page only.
+    }
+  };
+  try {
+    if (sessionStorage.getItem(PRESENT_KEY) === '1') root.classList.add('presenting');
+  } catch {
+    // As above.
+  }
   const enter = () => {
+    remember(true);
     root.classList.add('presenting');
     if (document.fullscreenEnabled && !document.fullscreenElement) {
       root.requestFullscreen().catch(() => {
@@ -314,6 +333,7 @@ function mountPresentMode(): () => void {
     }
   };
   const leave = () => {
+    remember(false);
     root.classList.remove('presenting');
     if (document.fullscreenElement) document.exitFullscreen().catch(() => {});
   };
@@ -329,8 +349,15 @@ function mountPresentMode(): () => void {
       leave();
     }
   };
+  // Leaving full screen (Esc, the browser's own control) leaves present mode too; but a page that
+  // arrived in present mode without full screen stays in it.
+  let wasFullscreen = false;
   const onFullscreen = () => {
-    if (!document.fullscreenElement) root.classList.remove('presenting');
+    if (document.fullscreenElement) wasFullscreen = true;
+    else if (wasFullscreen) {
+      wasFullscreen = false;
+      leave();
+    }
   };
   document.addEventListener('keydown', onKey);
   document.addEventListener('fullscreenchange', onFullscreen);
@@ -352,7 +379,7 @@ export function embedCode(href: string = location.href): string {
   const title = document.body.dataset[getLanguage() === 'en' ? 'titleEn' : 'titlePt'] ?? 'Demo';
   const escapedTitle = title.replace(/&/g, '&amp;').replace(/"/g, '&quot;');
   return (
-    `<iframe src="${url.href.replace(/&/g, '&amp;')}" title="${escapedTitle}" width="100%" height="560" ` +
+    `<iframe src="${url.href.replace(/&/g, '&amp;')}" title="${escapedTitle}" width="100%" height="${EMBED_HEIGHT}" ` +
     `style="border:0" loading="lazy" allow="fullscreen"></iframe>`
   );
 }
@@ -435,7 +462,11 @@ function mountEmbedded(demoSection: HTMLElement): () => void {
   const post = () => {
     if (window.parent !== window) {
       window.parent.postMessage(
-        { type: 'rotation-demo:height', height: Math.ceil(document.documentElement.scrollHeight) },
+        // The content's own height (scrollHeight would report the frame's height when taller).
+        {
+          type: 'rotation-demo:height',
+          height: Math.ceil(document.body.getBoundingClientRect().bottom + scrollY),
+        },
         '*',
       );
     }

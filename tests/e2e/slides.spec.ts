@@ -159,6 +159,64 @@ for (const [index, slide] of slides.entries()) {
   });
 }
 
+test.describe('representations: every field edits the one orientation', () => {
+  const fields = (page: Page, group: string) => page.locator(`.${group} input`);
+
+  test('an axis–angle typed with Enter is applied once, and every view follows', async ({
+    page,
+  }) => {
+    await openSlide(page, 'representations');
+    const axis = fields(page, 'axis-fields');
+    for (const [i, value] of ['1', '0', '0'].entries()) await axis.nth(i).fill(value);
+    const theta = fields(page, 'angle-field').first();
+    await theta.fill('-30');
+    await theta.press('Enter');
+    // −30° about +x is +30° about −x: the canonical axis–angle, the quaternion and the matrix agree.
+    await expect(theta).toHaveValue('30,00');
+    await expect(axis.first()).toHaveValue('−1,0000');
+    const q = fields(page, 'quaternion-fields');
+    await expect(q.nth(0)).toHaveValue('0,9659');
+    await expect(q.nth(1)).toHaveValue('−0,2588');
+    const m = fields(page, 'matrix-fields');
+    await expect(m.nth(4)).toHaveValue('0,8660');
+    await expect(m.nth(5)).toHaveValue('0,5000');
+  });
+
+  test('a matrix that is not a rotation is refused at the field, with the nearest rotation offered', async ({
+    page,
+  }) => {
+    await openSlide(page, 'representations');
+    const m = fields(page, 'matrix-fields');
+    await m.first().fill('2');
+    await m.first().press('Enter');
+    await expect(m.first()).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.matrix-fields .field-error')).toContainText('Não é uma rotação');
+    await expect(page.locator('.matrix-readout .verdict')).toContainText('não é uma rotação');
+    await page.getByRole('button', { name: 'Usar a rotação mais próxima' }).click();
+    await expect(page.locator('.matrix-readout .verdict')).toContainText('é uma rotação');
+    await expect(m.first()).not.toHaveAttribute('aria-invalid', 'true');
+  });
+
+  test('the paste box reads a matrix, a labelled quaternion and refuses garbage', async ({
+    page,
+  }) => {
+    await openSlide(page, 'representations');
+    const box = page.locator('.paste-box');
+    const read = page.getByRole('button', { name: 'Ler' });
+    await box.fill('[[0, -1, 0], [1, 0, 0], [0, 0, 1]]');
+    await read.click();
+    await expect(page.locator('.paste-result')).toContainText('matriz 3×3');
+    await expect(fields(page, 'angle-field').first()).toHaveValue('90,00');
+    await box.fill('w=0 x=1 y=0 z=0');
+    await read.click();
+    await expect(fields(page, 'angle-field').first()).toHaveValue('180,00');
+    await box.fill('um dois três');
+    await read.click();
+    await expect(box).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.paste-result')).not.toBeEmpty();
+  });
+});
+
 test('the <rotation-demo> element shows a demo on a plain page', async ({ page }) => {
   const problems = watchConsole(page);
   await page.goto('./tests/e2e/harness/embed.html');
@@ -175,6 +233,6 @@ test('the <rotation-demo> element shows a demo on a plain page', async ({ page }
         .locator('rotation-demo:not(#bad) iframe')
         .evaluate((f) => f.getBoundingClientRect().height),
     )
-    .not.toBe(560);
+    .not.toBe(900);
   expect(problems).toEqual([]);
 });

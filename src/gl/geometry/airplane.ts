@@ -1,6 +1,6 @@
 /**
- * A low-poly airplane whose orientation cannot be mistaken: a red nose, a dark canopy on top, a
- * yellow tail fin pointing up, and navigation lights on the wing tips (red on the left, green on the
+ * A low-poly airplane whose orientation cannot be mistaken: an orange nose, a dark canopy on top, a
+ * purple tail fin pointing up, and navigation lights on the wing tips (red on the left, green on the
  * right, as on real aircraft).
  *
  * Body axes (right-handed): nose along +X, left wing along +Y, up along +Z. So yaw turns about Z,
@@ -10,10 +10,11 @@
 import { MeshBuilder, type Color, type Mesh, type Vec3 } from './mesh';
 
 const BODY: Color = [0.86, 0.87, 0.89];
-const NOSE: Color = [0.82, 0.16, 0.16];
+// Neither colour is an axis colour (red, green, blue are the axes').
+const NOSE: Color = [0.96, 0.52, 0.12];
 const WING: Color = [0.55, 0.62, 0.72];
 const CANOPY: Color = [0.12, 0.16, 0.24];
-const FIN: Color = [0.98, 0.74, 0.14];
+const FIN: Color = [0.55, 0.33, 0.75];
 const LEFT_LIGHT: Color = [0.9, 0.1, 0.1];
 const RIGHT_LIGHT: Color = [0.1, 0.75, 0.25];
 

@@ -35,7 +35,7 @@ import {
 } from '../../ui/format';
 import { heading } from '../../ui/localized';
 import { getUnits, onPreferencesChange } from '../../ui/preferences';
-import { parseRotationText } from '../../ui/paste-parse';
+import { parseRotationText, ROTATION_TOLERANCE } from '../../ui/paste-parse';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
@@ -57,6 +57,8 @@ class NumberFields {
   readonly inputs: HTMLInputElement[];
   private readonly error: HTMLElement;
   private errorText: Bilingual | null = null;
+  /** The fields' text as last written, to tell an edit from a look. */
+  private shown = '';
 
   constructor(labels: readonly string[], className: string, onCommit: () => void) {
     const errorId = uid('fields-error');
@@ -72,10 +74,15 @@ class NumberFields {
         className: 'number-field',
       }),
     );
+    // A group commits as a whole: on Enter, or when focus leaves the group, and only if its text
+    // changed since it was last shown, so typing x, y, z one by one does not turn the model at
+    // every field, and Enter followed by leaving the field commits once.
+    const commitIfChanged = () => {
+      if (this.text() !== this.shown) onCommit();
+    };
     for (const input of this.inputs) {
-      input.addEventListener('change', onCommit);
       input.addEventListener('keydown', (event) => {
-        if (event.key === 'Enter') onCommit();
+        if (event.key === 'Enter') commitIfChanged();
       });
     }
     this.element = h(
@@ -91,6 +98,10 @@ class NumberFields {
       ),
     );
     this.element.append(this.error);
+    this.element.addEventListener('focusout', (event) => {
+      const next = event.relatedTarget as Node | null;
+      if (!next || !this.element.contains(next)) commitIfChanged();
+    });
     onPreferencesChange(() => this.renderError());
   }
 
@@ -111,12 +122,20 @@ class NumberFields {
     return ok ? values : null;
   }
 
-  write(values: readonly number[], digits: number): void {
+  /** Shows values; the field being typed in is left alone unless `force` (after a commit). */
+  write(values: readonly number[], digits: number, force = false): void {
     values.forEach((value, i) => {
       const input = this.inputs[i];
-      if (input && document.activeElement !== input) input.value = formatNumber(value, digits);
+      if (input && (force || document.activeElement !== input)) {
+        input.value = formatNumber(value, digits);
+      }
       input?.removeAttribute('aria-invalid');
     });
+    this.shown = this.text();
+  }
+
+  private text(): string {
+    return this.inputs.map((input) => input.value).join('\u0000');
   }
 
   fail(message: Bilingual | null, mark = false): void {
@@ -235,8 +254,10 @@ mountSlide((context) => {
       const m = rowsToColumnMajor(rows);
       const error = orthogonalityError(m);
       const det = determinant(m);
-      if (error > 1e-4 || Math.abs(det - 1) > 1e-4) {
+      // Within the rounding of the 4 decimals shown (as the paste box allows), the nearest rotation.
+      if (error > ROTATION_TOLERANCE || Math.abs(det - 1) > ROTATION_TOLERANCE) {
         pendingMatrix = m;
+        matrixChecks.set(m);
         nearest.hidden = false;
         matrix.fail(
           {
@@ -247,7 +268,7 @@ mountSlide((context) => {
         );
         return;
       }
-      quatFromMat3(orientation, m);
+      quatFromMat3(orientation, reorthonormalize(m, m));
       commit(matrix);
     },
   );
@@ -349,7 +370,10 @@ mountSlide((context) => {
       }
       case 'quaternion': {
         paste.removeAttribute('aria-invalid');
-        const order: QuatOrder = result.order === 'ambiguous' ? values.order : result.order;
+        // What gl-matrix prints (a Float32Array or Float64Array) is always x, y, z, w.
+        const typed = /Float(32|64)Array/.test(paste.value);
+        const order: QuatOrder =
+          result.order === 'ambiguous' ? (typed ? 'xyzw' : values.order) : result.order;
         const [a, b, c, d] = result.values as [number, number, number, number];
         const q = order === 'wxyz' ? [b, c, d, a] : [a, b, c, d];
         if (!(Math.hypot(...q) > 0)) {
@@ -362,8 +386,8 @@ mountSlide((context) => {
         }
         normalizeQuat(orientation, q);
         pasteMessage = {
-          pt: `Li 4 números: um quatérnio na ordem ${order === 'wxyz' ? 'q0, q1, q2, q3 (escalar primeiro)' : 'x, y, z, w (escalar por último)'}${result.order === 'ambiguous' ? ', a ordem escolhida acima' : ''}.`,
-          en: `Read 4 numbers: a quaternion in the order ${order === 'wxyz' ? 'q0, q1, q2, q3 (scalar first)' : 'x, y, z, w (scalar last)'}${result.order === 'ambiguous' ? ', the order chosen above' : ''}.`,
+          pt: `Li 4 números: um quatérnio na ordem ${order === 'wxyz' ? 'q0, q1, q2, q3 (escalar primeiro)' : 'x, y, z, w (escalar por último)'}${result.order === 'ambiguous' ? (typed ? ', a ordem do gl-matrix' : ', a ordem escolhida acima') : ''}.`,
+          en: `Read 4 numbers: a quaternion in the order ${order === 'wxyz' ? 'q0, q1, q2, q3 (scalar first)' : 'x, y, z, w (scalar last)'}${result.order === 'ambiguous' ? (typed ? ', gl-matrix’s order' : ', the order chosen above') : ''}.`,
         };
         commit(null);
         break;
@@ -375,9 +399,17 @@ mountSlide((context) => {
         const fixed = !info.isRotation;
         quatFromMat3(orientation, fixed ? reorthonormalize(new Float64Array(9), m) : m);
         paste.removeAttribute('aria-invalid');
+        // A 4×4: say how it was read (its layout note) and what was left out (the translation).
+        const extra =
+          result.kind === 'matrix4'
+            ? {
+                pt: `${result.note ? ` ${result.note.pt}` : ''}${result.hasTranslation ? ` A translação (${result.translation.map((v) => formatNumber(v, 3, 'pt')).join('; ')}) não entra na orientação.` : ''}`,
+                en: `${result.note ? ` ${result.note.en}` : ''}${result.hasTranslation ? ` The translation (${result.translation.map((v) => formatNumber(v, 3, 'en')).join(', ')}) is not part of the orientation.` : ''}`,
+              }
+            : { pt: '', en: '' };
         pasteMessage = {
-          pt: `Li ${result.kind === 'matrix3' ? '9 números: uma matriz 3×3' : '16 números: uma matriz 4×4, da qual usei o bloco 3×3 de rotação'}${fixed ? '; ela não era uma rotação, então usei a rotação mais próxima' : ''}.`,
-          en: `Read ${result.kind === 'matrix3' ? '9 numbers: a 3×3 matrix' : '16 numbers: a 4×4 matrix, of which I used the 3×3 rotation block'}${fixed ? '; it was not a rotation, so I used the nearest rotation' : ''}.`,
+          pt: `Li ${result.kind === 'matrix3' ? '9 números: uma matriz 3×3' : '16 números: uma matriz 4×4, da qual usei o bloco 3×3 de rotação'}${fixed ? '; ela não era uma rotação, então usei a rotação mais próxima' : ''}.${extra.pt}`,
+          en: `Read ${result.kind === 'matrix3' ? '9 numbers: a 3×3 matrix' : '16 numbers: a 4×4 matrix, of which I used the 3×3 rotation block'}${fixed ? '; it was not a rotation, so I used the nearest rotation' : ''}.${extra.en}`,
         };
         commit(null);
         break;
@@ -403,16 +435,18 @@ mountSlide((context) => {
       orientation[3] as number,
     ];
     url.save();
-    render(source);
+    render(source !== null);
     stage?.requestRender();
   }
 
-  function render(_source: NumberFields | null = null): void {
+  /** Writes every view of the orientation; `force` rewrites the field just typed in as well. */
+  function render(force = false): void {
     const degrees = getUnits() === 'deg';
     const angles = eulerFromQuat(new Float64Array(3), orientation, values.seq);
     euler.write(
       Array.from(angles, (a) => radiansToUnits(a)),
       degrees ? 2 : 4,
+      force,
     );
     const distance = gimbalLockDistance(angles, values.seq);
     lockNote.textContent =
@@ -424,12 +458,13 @@ mountSlide((context) => {
         : '';
     const unitAxis = new Float64Array(3);
     const theta = axisAngleFromQuat(unitAxis, orientation);
-    axis.write(Array.from(unitAxis), 4);
-    angle.write([radiansToUnits(theta)], degrees ? 2 : 4);
+    axis.write(Array.from(unitAxis), 4, force);
+    angle.write([radiansToUnits(theta)], degrees ? 2 : 4, force);
     const m = mat3FromQuat(new Float64Array(9), orientation);
     matrix.write(
       [0, 1, 2].flatMap((r) => [m[r] as number, m[3 + r] as number, m[6 + r] as number]),
       4,
+      force,
     );
     matrixChecks.set(m);
     const [x, y, z, w] = [
@@ -445,7 +480,7 @@ mountSlide((context) => {
       const label = input.parentElement?.querySelector('span');
       if (label) label.textContent = names[i] ?? '';
     });
-    quaternionFields.write(shown, 4);
+    quaternionFields.write(shown, 4, force);
     nearest.textContent = t({ pt: 'Usar a rotação mais próxima', en: 'Use the nearest rotation' });
     renderPaste();
     context.announce(
@@ -504,7 +539,6 @@ mountSlide((context) => {
       quaternionOrder.element,
       quaternionFields.element,
     ),
-    angleUnitsNote,
   );
   context.readouts.append(
     section(

@@ -1,7 +1,7 @@
 /**
  * The articulated arm of the first slide: a base that turns about the vertical axis, a shoulder and
  * an elbow that bend, each joint a rotation composed onto the one before it,
- *   q1 = R(z, θ1),  q2 = q1 · R(−y, θ2),  q3 = q2 · R(−y, θ3),
+ *   q1 = R(z, θ1),  q2 = q1 · R(y, θ2),  q3 = q2 · R(y, θ3),
  * so each link is placed by the product of the rotations of every joint below it.
  */
 import type { quat, vec3 } from 'gl-matrix';
@@ -25,7 +25,9 @@ export interface ArmPose {
   readonly joints: readonly [vec3, vec3, vec3];
 }
 
-const DOWN_Y: Vec3 = [0, -1, 0];
+// The shoulder and the elbow turn about their own y axis: by the right-hand rule a positive angle
+// tips the arm down, a negative one lifts it.
+const Y: Vec3 = [0, 1, 0];
 
 /** Forward kinematics: the three joint angles to every frame and joint position. */
 export function armPose(angles: readonly [number, number, number]): ArmPose {
@@ -33,12 +35,12 @@ export function armPose(angles: readonly [number, number, number]): ArmPose {
   const q2 = hamilton(
     new Float64Array(4),
     q1,
-    quatFromAxisAngle(new Float64Array(4), DOWN_Y, angles[1]),
+    quatFromAxisAngle(new Float64Array(4), Y, angles[1]),
   );
   const q3 = hamilton(
     new Float64Array(4),
     q2,
-    quatFromAxisAngle(new Float64Array(4), DOWN_Y, angles[2]),
+    quatFromAxisAngle(new Float64Array(4), Y, angles[2]),
   );
   const shoulder = Float64Array.of(0, 0, BASE_HEIGHT);
   const along = (q: quat, length: number, from: vec3) => {

@@ -4,6 +4,7 @@
  */
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { wrapAngle } from '../../math';
 import { MeshRenderer } from '../../gl/renderer';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
@@ -19,11 +20,13 @@ import { QuaternionReadout } from '../../ui/widgets/readouts';
 import { armMeshes, armPose } from './arm';
 
 const deg = (d: number) => (d * Math.PI) / 180;
+/** Where the world's axes stand, on the floor beside the arm. */
+const WORLD_AXES_AT = [-1.1, -1.3, 0] as const;
 
 const STATE = defineState({
   j1: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
-  j2: angle({ default: deg(40), min: deg(-90), max: deg(90) }),
-  j3: angle({ default: deg(-60), min: deg(-150), max: deg(150) }),
+  j2: angle({ default: deg(-40), min: deg(-90), max: deg(90) }),
+  j3: angle({ default: deg(60), min: deg(-150), max: deg(150) }),
   az: angle({ default: deg(-35), min: -Math.PI, max: Math.PI }),
   el: angle({ default: deg(25), min: deg(-85), max: deg(85) }),
   frames: boolean({ default: true }),
@@ -58,7 +61,7 @@ mountSlide((context) => {
         const [shoulder, elbow, tip] = pose.joints;
         renderer.begin(viewProjection);
         renderer.draw(gpu.grid);
-        renderer.draw(gpu.worldAxes, [0, 0, 0, 1], [-1.6, -1.6, 0]);
+        renderer.draw(gpu.worldAxes, [0, 0, 0, 1], WORLD_AXES_AT);
         renderer.draw(gpu.base, q1);
         renderer.draw(gpu.joint, q1, shoulder);
         renderer.draw(gpu.upper, q2, shoulder);
@@ -79,7 +82,7 @@ mountSlide((context) => {
     { azimuth: values.az, elevation: values.el, distance: 4.6, target: [0.2, 0, 0.55] },
   );
 
-  stage?.setLabels(axisLabels(0.8, [-1.6, -1.6, 0]));
+  stage?.setLabels(axisLabels(0.8, WORLD_AXES_AT));
   const readout = new QuaternionReadout();
   const tipText = h('p', { className: 'readout-line' });
   const composition = h('p', { className: 'readout-line formula-line' });
@@ -113,7 +116,7 @@ mountSlide((context) => {
       onInput: (v) => ((values.j1 = v), changed()),
     }),
     new AngleSlider({
-      label: { pt: 'Junta 2: ombro', en: 'Joint 2: shoulder' },
+      label: { pt: 'Junta 2: ombro (em torno do seu y)', en: 'Joint 2: shoulder (about its y)' },
       axis: 'y',
       minRadians: deg(-90),
       maxRadians: deg(90),
@@ -121,7 +124,7 @@ mountSlide((context) => {
       onInput: (v) => ((values.j2 = v), changed()),
     }),
     new AngleSlider({
-      label: { pt: 'Junta 3: cotovelo', en: 'Joint 3: elbow' },
+      label: { pt: 'Junta 3: cotovelo (em torno do seu y)', en: 'Joint 3: elbow (about its y)' },
       axis: 'y',
       minRadians: deg(-150),
       maxRadians: deg(150),
@@ -178,7 +181,7 @@ mountSlide((context) => {
   const step = (time: number) => {
     if (!start) start = time;
     const s = (time - start) / 1000;
-    values.j1 = from.j1 + deg(40) * Math.sin(0.6 * s);
+    values.j1 = wrapAngle(from.j1 + deg(40) * Math.sin(0.6 * s));
     values.j2 = Math.max(deg(-90), Math.min(deg(90), from.j2 + deg(25) * Math.sin(0.9 * s)));
     values.j3 = Math.max(deg(-150), Math.min(deg(150), from.j3 + deg(35) * Math.sin(1.3 * s)));
     sliders[0]?.set(values.j1);

@@ -66,10 +66,8 @@ export class AngleSlider {
     this.range.addEventListener('input', () => {
       this.set(unitsToRadians(Number(this.range.value)), true);
     });
+    // 'change' fires on Enter and on leaving the field: one commit per edit.
     this.number.addEventListener('change', () => this.commitTyped());
-    this.number.addEventListener('keydown', (event) => {
-      if (event.key === 'Enter') this.commitTyped();
-    });
     this.unsubscribe = onPreferencesChange(() => this.render());
     this.render();
   }
@@ -116,6 +114,8 @@ export class AngleSlider {
           )
         : '';
     this.set(radians, true);
+    // Show what was taken (clamped, in canonical notation), even in the focused field.
+    this.number.value = formatNumber(radiansToUnits(this.value), getUnits() === 'deg' ? 1 : 3);
   }
 
   private render(): void {
