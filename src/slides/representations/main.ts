@@ -225,6 +225,7 @@ mountSlide((context) => {
     commit(euler);
   });
   const lockNote = h('p', { className: 'lock-note', role: 'status' });
+  const rotationVector = h('p', { className: 'readout-line' });
 
   // Axis–angle.
   const axis = new NumberFields(['x', 'y', 'z'], 'axis-fields', () => commitAxisAngle());
@@ -459,6 +460,17 @@ mountSlide((context) => {
     const unitAxis = new Float64Array(3);
     const theta = axisAngleFromQuat(unitAxis, orientation);
     axis.write(Array.from(unitAxis), 4, force);
+    rotationVector.textContent = t(
+      {
+        pt: 'Vetor de rotação θ a = ({x}; {y}; {z}) rad',
+        en: 'Rotation vector θ a = ({x}, {y}, {z}) rad',
+      },
+      {
+        x: formatNumber(theta * (unitAxis[0] as number), 4),
+        y: formatNumber(theta * (unitAxis[1] as number), 4),
+        z: formatNumber(theta * (unitAxis[2] as number), 4),
+      },
+    );
     angle.write([radiansToUnits(theta)], degrees ? 2 : 4, force);
     const m = mat3FromQuat(new Float64Array(9), orientation);
     matrix.write(
@@ -533,7 +545,7 @@ mountSlide((context) => {
       euler.element,
       lockNote,
     ),
-    section({ pt: 'Eixo–ângulo', en: 'Axis–angle' }, axis.element, angle.element),
+    section({ pt: 'Eixo–ângulo', en: 'Axis–angle' }, axis.element, angle.element, rotationVector),
     section(
       { pt: 'Quatérnio', en: 'Quaternion' },
       quaternionOrder.element,
