@@ -543,6 +543,7 @@ mountSlide((context) => {
       { pt: 'Ângulos de Euler', en: 'Euler angles' },
       sequence.element,
       euler.element,
+      angleUnitsNote,
       lockNote,
     ),
     section({ pt: 'Eixo–ângulo', en: 'Axis–angle' }, axis.element, angle.element, rotationVector),
