@@ -180,6 +180,12 @@ test.describe('representations: every field edits the one orientation', () => {
     const m = fields(page, 'matrix-fields');
     await expect(m.nth(4)).toHaveValue('0,8660');
     await expect(m.nth(5)).toHaveValue('0,5000');
+    // The units switch changes every angle shown and typed.
+    await expect(page.locator('.units-note')).toHaveText('Ângulos em graus.');
+    await page.getByRole('button', { name: 'rad', exact: true }).click();
+    await expect(page.locator('.units-note')).toHaveText('Ângulos em radianos.');
+    await expect(theta).toHaveValue('0,5236');
+    await expect(page.locator('.angle-field, .euler-fields').first()).toBeVisible();
   });
 
   test('a matrix that is not a rotation is refused at the field, with the nearest rotation offered', async ({
