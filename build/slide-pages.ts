@@ -119,8 +119,17 @@ export function slidePages(root: string): Plugin {
         const base = server.config.base;
         const url = (req.url ?? '').split('?')[0] ?? '';
         const local = url.startsWith(base) ? `/${url.slice(base.length)}` : url;
-        const index = byUrl.get(local.endsWith('/') ? local : `${local}/`);
+        const slash = local.endsWith('/');
+        const index = byUrl.get(slash ? local : `${local}/`);
         if (index === undefined) return next();
+        if (!slash) {
+          // As a static host would: the page's relative links need the trailing slash.
+          const query = (req.url ?? '').slice(url.length);
+          res.statusCode = 301;
+          res.setHeader('Location', `${url}/${query}`);
+          res.end();
+          return;
+        }
         server
           .transformIndexHtml(url, pageFor(index))
           .then((html) => {

@@ -9,6 +9,7 @@
  * state keys as `data-*` attributes (e.g. `data-j1="45"`).
  */
 const SLUG = /^[a-z0-9]+(-[a-z0-9]+)*$/;
+const RESERVED = new Set(['lang', 'embed', 'units']);
 
 export class RotationDemo extends HTMLElement {
   static observedAttributes = ['slide', 'lang', 'units', 'height'];
@@ -48,13 +49,18 @@ export class RotationDemo extends HTMLElement {
         error: `rotation-demo: the slide attribute must be a lesson slug such as "rotations" (got "${slug}").`,
       };
     }
-    const url = new URL(`slides/${slug}/`, new URL('./', import.meta.url));
+    // The built module sits at the site's root (dist/rotation-demo.js); in the dev server it is
+    // served from src/embed/.
+    const root = new URL(import.meta.env.DEV ? '../../' : './', import.meta.url);
+    const url = new URL(`slides/${slug}/`, root);
     url.searchParams.set('embed', '1');
     const lang = this.getAttribute('lang');
     if (lang === 'pt' || lang === 'en') url.searchParams.set('lang', lang);
     const units = this.getAttribute('units');
     if (units === 'deg' || units === 'rad') url.searchParams.set('units', units);
     for (const [key, value] of Object.entries(this.dataset)) {
+      // The element's own attributes say lang and units; embed is what it is for.
+      if (RESERVED.has(key)) continue;
       if (value !== undefined && /^[a-z][a-z0-9]*$/i.test(key)) url.searchParams.set(key, value);
     }
     return { url: url.href };

@@ -85,10 +85,10 @@ const MESSAGES = {
 export type Language = keyof typeof MESSAGES;
 
 /**
- * Replaces the canvas with a short explanation (text only, never HTML from elsewhere), so the page
+ * Replaces the canvas (or an earlier message) with a short explanation (text only, never HTML from elsewhere), so the page
  * shows why the demo is missing instead of a blank rectangle. Returns the message element.
  */
-export function showNoWebGL(canvas: HTMLCanvasElement, language: Language = 'pt'): HTMLElement {
+export function showNoWebGL(canvas: Element, language: Language = 'pt'): HTMLElement {
   const text = MESSAGES[language];
   const box = document.createElement('div');
   box.className = 'no-webgl';

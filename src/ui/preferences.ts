@@ -37,13 +37,20 @@ function query(key: string): string | null {
 
 function initialLanguage(): Language {
   const asked = query('lang');
-  if (asked === 'pt' || asked === 'en') return asked;
+  // A language asked for by a link is remembered, so the next page (by any link) keeps it.
+  if (asked === 'pt' || asked === 'en') {
+    store(LANG_KEY, asked);
+    return asked;
+  }
   return stored(LANG_KEY) === 'en' ? 'en' : 'pt';
 }
 
 function initialUnits(): AngleUnits {
   const asked = query('units');
-  if (asked === 'deg' || asked === 'rad') return asked;
+  if (asked === 'deg' || asked === 'rad') {
+    store(UNITS_KEY, asked);
+    return asked;
+  }
   return stored(UNITS_KEY) === 'rad' ? 'rad' : 'deg';
 }
 

@@ -72,11 +72,12 @@ export function mountSlide(createDemo: (context: DemoContext) => Demo): MountedS
     readouts,
     embedded,
     announce(text) {
+      // Said once things settle (1 s without a change), not at every step of a drag.
       pending = text;
-      if (timer) return;
+      window.clearTimeout(timer);
       timer = window.setTimeout(() => {
         timer = 0;
-        announcer.textContent = pending;
+        if (announcer.textContent !== pending) announcer.textContent = pending;
       }, 1000);
     },
     showNotices(messages) {
@@ -101,6 +102,10 @@ export function mountSlide(createDemo: (context: DemoContext) => Demo): MountedS
     window.clearTimeout(timer);
   };
   window.addEventListener('pagehide', leave, { once: true });
+  // Back to a page kept in the back/forward cache: it was cleaned up on the way out, so start afresh.
+  window.addEventListener('pageshow', (event) => {
+    if (event.persisted) location.reload();
+  });
   return { context, demo };
 }
 
@@ -195,7 +200,11 @@ function followLanguage(): () => void {
   return onPreferencesChange(apply);
 }
 
+const noticeSubscriptions = new WeakMap<HTMLElement, () => void>();
+
 function renderNotices(container: HTMLElement, messages: readonly Bilingual[]): void {
+  noticeSubscriptions.get(container)?.();
+  noticeSubscriptions.delete(container);
   if (messages.length === 0) {
     container.hidden = true;
     container.replaceChildren();
@@ -217,6 +226,7 @@ function renderNotices(container: HTMLElement, messages: readonly Bilingual[]): 
   container.setAttribute('role', 'status');
   container.hidden = false;
   const unsubscribe = onPreferencesChange(render);
+  noticeSubscriptions.set(container, unsubscribe);
   render();
 }
 
@@ -364,10 +374,19 @@ function mountPresentMode(): () => void {
   const button = document.querySelector<HTMLButtonElement>('#slide-actions .present');
   const onClick = () => (root.classList.contains('presenting') ? leave() : enter());
   button?.addEventListener('click', onClick);
+  // Always a way out on screen (a tablet has no Esc key, and iOS no full screen to leave).
+  const exit = h('button', { type: 'button', className: 'leave-present' });
+  const renderExit = () => (exit.textContent = t('leavePresent'));
+  renderExit();
+  exit.addEventListener('click', leave);
+  document.body.append(exit);
+  const unsubscribe = onPreferencesChange(renderExit);
   return () => {
     document.removeEventListener('keydown', onKey);
     document.removeEventListener('fullscreenchange', onFullscreen);
     button?.removeEventListener('click', onClick);
+    unsubscribe();
+    exit.remove();
   };
 }
 
@@ -409,16 +428,18 @@ function mountActions(): () => void {
     element.addEventListener('click', action);
     return { element, render: () => (element.textContent = label()) };
   };
+  let said: 'linkCopied' | 'embedCopied' | 'copyFailed' | null = null;
   const copy = async (text: string, done: 'linkCopied' | 'embedCopied') => {
     fallback.hidden = true;
     if (await copyText(text)) {
-      status.textContent = t(done);
+      said = done;
     } else {
-      status.textContent = t('copyFailed');
+      said = 'copyFailed';
       fallback.value = text;
       fallback.hidden = false;
       fallback.select();
     }
+    status.textContent = t(said);
   };
   const buttons = [
     button(
@@ -438,7 +459,10 @@ function mountActions(): () => void {
     ),
   ];
   footer.replaceChildren(...buttons.map((b) => b.element), status, fallback);
-  const render = () => buttons.forEach((b) => b.render());
+  const render = () => {
+    buttons.forEach((b) => b.render());
+    status.textContent = said ? t(said) : '';
+  };
   render();
   return onPreferencesChange(render);
 }

@@ -88,8 +88,12 @@ export function createStage(
   const gl = createContext(canvas);
   if (!gl) {
     hint.remove();
-    showNoWebGL(canvas, getLanguage());
     unsubscribe();
+    let box = showNoWebGL(canvas, getLanguage());
+    // The message follows the language like the rest of the page (for the page's lifetime).
+    onPreferencesChange(() => {
+      box = showNoWebGL(box, getLanguage());
+    });
     return null;
   }
   const viewProjection = mat4.create();

@@ -86,6 +86,10 @@ for (const [index, slide] of slides.entries()) {
       await expect(page.locator('h1 [data-lang="pt"]')).toBeHidden();
       await expect(page).toHaveTitle(new RegExp(`^${slide.title.en}`));
       await expect(page.locator('.demo-controls')).not.toContainText(/[ãõçê]/);
+      // A plain link to another slide keeps the language a link asked for.
+      await page.locator('.slide-nav a').first().click();
+      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+      await page.goBack();
       await page.getByRole('button', { name: 'PT', exact: true }).click();
       await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
       await page.goto(path(slide.slug));
@@ -146,6 +150,10 @@ for (const [index, slide] of slides.entries()) {
       await expect(page.locator('html')).toHaveClass(/presenting/);
       await expect(page.locator('.slide-text')).toBeHidden();
       await page.keyboard.press('Escape');
+      await expect(page.locator('html')).not.toHaveClass(/presenting/);
+      // A visible way out too (tablets have no Esc key).
+      await page.keyboard.press('f');
+      await page.getByRole('button', { name: 'Sair da apresentação (Esc)' }).click();
       await expect(page.locator('html')).not.toHaveClass(/presenting/);
     });
 

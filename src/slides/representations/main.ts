@@ -21,6 +21,7 @@ import {
   quatFromAxisAngle,
   quatFromEuler,
   quatFromMat3,
+  quatFromRotationVector,
   reorthonormalize,
   type EulerSequence,
 } from '../../math';
@@ -120,6 +121,16 @@ class NumberFields {
         en: 'Each field needs a number (such as 0.5 or −12).',
       });
     return ok ? values : null;
+  }
+
+  /** Renames the fields (visible label and accessible name). */
+  setLabels(labels: readonly string[]): void {
+    this.inputs.forEach((input, i) => {
+      const label = labels[i] ?? '';
+      input.setAttribute('aria-label', label);
+      const span = input.parentElement?.querySelector('span');
+      if (span) span.textContent = label;
+    });
   }
 
   /** Shows values; the field being typed in is left alone unless `force` (after a commit). */
@@ -357,6 +368,16 @@ mountSlide((context) => {
       case 'euler-or-rotation-vector': {
         paste.removeAttribute('aria-invalid');
         const [a, b, c] = result.values as [number, number, number];
+        // Labelled x, y, z: a vector (the rotation vector θa, in radians), not three Euler angles.
+        if (/\b[xyz]\s*[:=]/i.test(paste.value)) {
+          quatFromRotationVector(orientation, [a, b, c]);
+          pasteMessage = {
+            pt: 'Li 3 números com rótulos x, y, z: um vetor de rotação θ a, em radianos.',
+            en: 'Read 3 numbers labelled x, y, z: a rotation vector θ a, in radians.',
+          };
+          commit(null);
+          break;
+        }
         quatFromEuler(
           orientation,
           [unitsToRadians(a), unitsToRadians(b), unitsToRadians(c)],
@@ -444,6 +465,8 @@ mountSlide((context) => {
   function render(force = false): void {
     const degrees = getUnits() === 'deg';
     const angles = eulerFromQuat(new Float64Array(3), orientation, values.seq);
+    // Each angle says which axis it turns about, in this convention: "α · Z" for ZYX.
+    euler.setLabels(['α', 'β', 'γ'].map((name, i) => `${name} · ${values.seq[i] ?? ''}`));
     euler.write(
       Array.from(angles, (a) => radiansToUnits(a)),
       degrees ? 2 : 4,
@@ -451,7 +474,8 @@ mountSlide((context) => {
     );
     const distance = gimbalLockDistance(angles, values.seq);
     lockNote.textContent =
-      distance < 1e-6
+      // The same threshold the conversion uses to call it a lock (|sin β| ≈ |β| ≤ 1e-7).
+      distance <= 1e-7
         ? t({
             pt: 'Gimbal lock: nesta convenção só a soma (ou a diferença) do primeiro e do terceiro ângulo está definida; o terceiro foi posto em 0.',
             en: 'Gimbal lock: in this convention only the sum (or difference) of the first and third angles is defined; the third was set to 0.',
@@ -487,11 +511,7 @@ mountSlide((context) => {
     ];
     const shown = values.order === 'wxyz' ? [w, x, y, z] : [x, y, z, w];
     const names = values.order === 'wxyz' ? ['q0', 'q1', 'q2', 'q3'] : ['x', 'y', 'z', 'w'];
-    quaternionFields.inputs.forEach((input, i) => {
-      input.setAttribute('aria-label', names[i] ?? '');
-      const label = input.parentElement?.querySelector('span');
-      if (label) label.textContent = names[i] ?? '';
-    });
+    quaternionFields.setLabels(names);
     quaternionFields.write(shown, 4, force);
     nearest.textContent = t({ pt: 'Usar a rotação mais próxima', en: 'Use the nearest rotation' });
     renderPaste();

@@ -17,6 +17,8 @@ import { hamilton, quatFromAxisAngle, rotateVec3 } from '../../math';
 
 export const BASE_HEIGHT = 0.35;
 export const LINK_LENGTHS = [1.1, 0.9] as const;
+/** How far the two fingers reach beyond the end of the forearm. */
+export const FINGER_LENGTH = 0.18;
 
 export interface ArmPose {
   /** Orientation of each joint's frame: base, upper arm, forearm (tool). */
@@ -94,7 +96,7 @@ export function armMeshes() {
       [0, side * 0.05 + 0.02, 0.03],
       [0, side * 0.05 - 0.02, 0.03],
     ];
-    tool.prism(finger, [0.18, 0, 0], ARM_COLORS.joint);
+    tool.prism(finger, [FINGER_LENGTH, 0, 0], ARM_COLORS.joint);
   }
   // A floor grid (lines) for depth and a sense of "up".
   const grid = new MeshBuilder('lines');

@@ -4,7 +4,7 @@
  */
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
-import { wrapAngle } from '../../math';
+import { rotateVec3, wrapAngle } from '../../math';
 import { MeshRenderer } from '../../gl/renderer';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
@@ -17,7 +17,7 @@ import { bindUrlState } from '../../ui/demo-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { PlayPause, Toggle } from '../../ui/widgets/controls';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
-import { armMeshes, armPose } from './arm';
+import { armMeshes, armPose, FINGER_LENGTH } from './arm';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 /** Where the world's axes stand, on the floor beside the arm. */
@@ -86,19 +86,31 @@ mountSlide((context) => {
   const readout = new QuaternionReadout();
   const tipText = h('p', { className: 'readout-line' });
   const composition = h('p', { className: 'readout-line formula-line' });
-  const updateReadouts = () => {
+  /** `speak`: tell screen readers too (not at every frame of an animation). */
+  const updateReadouts = (speak = true) => {
     const pose = armPose([values.j1, values.j2, values.j3]);
     readout.set(pose.frames[2]);
-    const tip = pose.joints[2];
+    // The fingertips: the end of the forearm plus the fingers' length, along the forearm.
+    const reach = rotateVec3(new Float64Array(3), pose.frames[2], [FINGER_LENGTH, 0, 0]);
+    const end = pose.joints[2];
+    const tip = [
+      end[0] + (reach[0] as number),
+      end[1] + (reach[1] as number),
+      end[2] + (reach[2] as number),
+    ];
     tipText.textContent = t(
       { pt: 'Ponta da ferramenta: ({x}; {y}; {z})', en: 'Tool tip: ({x}, {y}, {z})' },
-      { x: formatNumber(tip[0], 2), y: formatNumber(tip[1], 2), z: formatNumber(tip[2], 2) },
+      {
+        x: formatNumber(tip[0] as number, 2),
+        y: formatNumber(tip[1] as number, 2),
+        z: formatNumber(tip[2] as number, 2),
+      },
     );
     composition.textContent = t({
       pt: 'Orientação da ferramenta: q = q₁ q₂ q₃ (a junta da base primeiro à esquerda)',
       en: 'Tool orientation: q = q₁ q₂ q₃ (the base joint leftmost)',
     });
-    context.announce(`${tipText.textContent}. ${readout.summary()}`);
+    if (speak) context.announce(`${tipText.textContent}. ${readout.summary()}`);
   };
 
   const changed = () => {
@@ -187,7 +199,7 @@ mountSlide((context) => {
     sliders[0]?.set(values.j1);
     sliders[1]?.set(values.j2);
     sliders[2]?.set(values.j3);
-    updateReadouts();
+    updateReadouts(false);
     stage?.requestRender();
     animation = requestAnimationFrame(step);
   };
@@ -199,6 +211,7 @@ mountSlide((context) => {
       animation = requestAnimationFrame(step);
     } else {
       url.save();
+      updateReadouts();
     }
   });
 

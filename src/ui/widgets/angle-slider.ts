@@ -32,6 +32,7 @@ export class AngleSlider {
   private readonly unitText: HTMLElement;
   private readonly error: HTMLElement;
   private value: number;
+  private errorMessage: { text: Bilingual; values: Record<string, string> } | null = null;
   private readonly unsubscribe: () => void;
 
   constructor(private readonly options: AngleSliderOptions) {
@@ -93,26 +94,30 @@ export class AngleSlider {
     const typed = parseTypedNumber(this.number.value);
     if (!Number.isFinite(typed)) {
       this.number.setAttribute('aria-invalid', 'true');
-      this.error.textContent = t({
-        pt: 'Digite um número, como 45 ou −12,5.',
-        en: 'Type a number, such as 45 or −12.5.',
-      });
+      this.errorMessage = {
+        text: {
+          pt: 'Digite um número, como 45 ou −12,5.',
+          en: 'Type a number, such as 45 or −12.5.',
+        },
+        values: {},
+      };
+      this.render();
       return;
     }
     const radians = unitsToRadians(typed);
     const min = this.options.minRadians,
       max = this.options.maxRadians;
     this.number.removeAttribute('aria-invalid');
-    this.error.textContent =
+    this.errorMessage =
       radians < min || radians > max
-        ? t(
-            {
+        ? {
+            text: {
               pt: 'Fora do intervalo: ajustado para {value}.',
               en: 'Out of range: set to {value}.',
             },
-            { value: formatAngle(clamp(radians, min, max)) },
-          )
-        : '';
+            values: { value: '' },
+          }
+        : null;
     this.set(radians, true);
     // Show what was taken (clamped, in canonical notation), even in the focused field.
     this.number.value = formatNumber(radiansToUnits(this.value), getUnits() === 'deg' ? 1 : 3);
@@ -135,6 +140,14 @@ export class AngleSlider {
       `${t(this.options.label)} (${degrees ? t('degrees') : t('radians')})`,
     );
     this.unitText.textContent = degrees ? '°' : 'rad';
+    // The message follows the language (and, for a clamp, shows the value taken in current units).
+    const message = this.errorMessage;
+    this.error.textContent = message
+      ? t(
+          message.text,
+          'value' in message.values ? { value: formatAngle(this.value) } : message.values,
+        )
+      : '';
   }
 }
 
