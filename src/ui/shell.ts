@@ -342,10 +342,18 @@ function mountPresentMode(): () => void {
       });
     }
   };
+  // Set while our own exit from full screen is under way, so its fullscreenchange (which may come
+  // after a quick `f` has entered present mode again) does not end present mode.
+  let exiting = false;
   const leave = () => {
     remember(false);
     root.classList.remove('presenting');
-    if (document.fullscreenElement) document.exitFullscreen().catch(() => {});
+    if (document.fullscreenElement) {
+      exiting = true;
+      document.exitFullscreen().catch(() => {
+        exiting = false;
+      });
+    }
   };
   const onKey = (event: KeyboardEvent) => {
     if (event.altKey || event.ctrlKey || event.metaKey) return;
@@ -363,8 +371,13 @@ function mountPresentMode(): () => void {
   // arrived in present mode without full screen stays in it.
   let wasFullscreen = false;
   const onFullscreen = () => {
-    if (document.fullscreenElement) wasFullscreen = true;
-    else if (wasFullscreen) {
+    if (document.fullscreenElement) {
+      wasFullscreen = true;
+    } else if (exiting) {
+      exiting = false;
+      wasFullscreen = false;
+    } else if (wasFullscreen) {
+      // Full screen ended by the browser (its Esc, its own control): present mode ends with it.
       wasFullscreen = false;
       leave();
     }

@@ -153,6 +153,7 @@ for (const [index, slide] of slides.entries()) {
       await expect(page.locator('html')).not.toHaveClass(/presenting/);
       // A visible way out too (tablets have no Esc key).
       await page.keyboard.press('f');
+      await expect(page.locator('html')).toHaveClass(/presenting/);
       await page.getByRole('button', { name: 'Sair da apresentação (Esc)' }).click();
       await expect(page.locator('html')).not.toHaveClass(/presenting/);
     });
