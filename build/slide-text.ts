@@ -55,12 +55,16 @@ export class SlideTextError extends Error {
   }
 }
 
-/** Typesets one formula with KaTeX, throwing KaTeX's own error on anything it does not accept. */
+/**
+ * Typesets one formula with KaTeX, throwing KaTeX's own error on anything it does not accept. The
+ * output carries MathML beside the HTML, so screen readers read the formula (KaTeX hides the
+ * visual HTML from them).
+ */
 export function renderMath(tex: string, displayMode: boolean): string {
   return katex.renderToString(tex, {
     displayMode,
     throwOnError: true,
-    output: 'html',
+    output: 'htmlAndMathml',
     strict: 'error',
   });
 }

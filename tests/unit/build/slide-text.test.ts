@@ -112,7 +112,10 @@ describe('math', () => {
     const inline = en('A rotation $R(\\theta)$ in text.');
     expect(inline).toMatch(/^<p>A rotation <span class="katex">/);
     expect(inline).not.toContain('katex-display');
-    expect(inline).not.toContain('\\theta');
+    // MathML for screen readers, the visual HTML hidden from them; the TeX only as MathML's annotation.
+    expect(inline).toContain('<math xmlns="http://www.w3.org/1998/Math/MathML">');
+    expect(inline).toContain('class="katex-html" aria-hidden="true"');
+    expect(inline.replace(/<annotation[^]*?<\/annotation>/g, '')).not.toContain('\\theta');
 
     const display = en('$$', 'q = w + xi + yj + zk', '$$');
     expect(display).toMatch(/^<span class="katex-display">/);
