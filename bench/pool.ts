@@ -5,37 +5,16 @@
  * no input is a compile-time constant the JIT could fold.
  */
 import type { mat3, quat, vec3 } from 'gl-matrix';
+import { randomUnitQuat, seededRandom } from '../src/math/random';
 
 /** Pool length; a power of two so `i & MASK` cycles it. Also the calls made per bench iteration. */
 export const POOL_SIZE = 1024;
 export const MASK = POOL_SIZE - 1;
 
-/** mulberry32: a small, fast 32-bit PRNG, uniform in [0, 1). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** The library's seeded generator (mulberry32), under the name the benches use. */
+export const mulberry32 = seededRandom;
 
-/** Uniformly random unit quaternion (Shoemake, "Uniform random rotations", Graphics Gems III). */
-function randomUnitQuat(random: () => number): quat {
-  const u1 = random(),
-    u2 = random(),
-    u3 = random();
-  const a = Math.sqrt(1 - u1),
-    b = Math.sqrt(u1);
-  const q = new Float64Array(4);
-  q[0] = a * Math.sin(2 * Math.PI * u2);
-  q[1] = a * Math.cos(2 * Math.PI * u2);
-  q[2] = b * Math.sin(2 * Math.PI * u3);
-  q[3] = b * Math.cos(2 * Math.PI * u3);
-  return q;
-}
+const randomQuat = (random: () => number): quat => randomUnitQuat(new Float64Array(4), random);
 
 /** Uniformly random unit vector (z uniform in [−1, 1], longitude uniform). */
 function randomUnitVec3(random: () => number): vec3 {
@@ -91,9 +70,9 @@ export function makePools(seed = 0x5eed1234): Pools {
   const angles = new Float64Array(POOL_SIZE);
   const ts = new Float64Array(POOL_SIZE);
   for (let i = 0; i < POOL_SIZE; i++) {
-    const a = randomUnitQuat(random);
+    const a = randomQuat(random);
     quatsA.push(a);
-    quatsB.push(randomUnitQuat(random));
+    quatsB.push(randomQuat(random));
     vecs.push(randomUnitVec3(random));
     mats.push(matrixOf(a));
     angles[i] = 4 * Math.PI * (random() - 0.5);

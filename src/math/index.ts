@@ -14,3 +14,4 @@ export * from './matrix';
 export * from './complex';
 export * from './sphere';
 export * from './arcball';
+export * from './random';

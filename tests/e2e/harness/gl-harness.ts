@@ -22,29 +22,21 @@ import { createProgram, resolveIncludes } from '../../../src/gl/program';
 import quatVertex100 from '../../../shaders/quat-rotate-100.vert?raw';
 import shadeFragment100 from '../../../shaders/shade-100.frag?raw';
 import { lookAtPerspective, MeshRenderer } from '../../../src/gl/renderer';
-import { hamilton, normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../../src/math';
+import {
+  hamilton,
+  normalizeQuat,
+  quatFromAxisAngle,
+  randomUnitQuat,
+  rotateVec3,
+  seededRandom,
+} from '../../../src/math';
 
 const MAGENTA: [number, number, number] = [1, 0, 1];
 const CLEAR: [number, number, number] = [0.1, 0.1, 0.12];
 
-/** A seeded generator (mulberry32), so every run tests the same cases. */
-function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-function randomQuat(next: () => number): quat {
-  for (;;) {
-    const q = Float64Array.of(next() * 2 - 1, next() * 2 - 1, next() * 2 - 1, next() * 2 - 1);
-    if (Math.hypot(...q) > 0.1) return normalizeQuat(q, q);
-  }
-}
+/** The same cases on every run: the library's seeded generator, rotations uniform on S³. */
+const random = seededRandom;
+const randomQuat = (next: () => number): quat => randomUnitQuat(new Float64Array(4), next);
 
 function offscreen(width: number, height: number): WebGL2RenderingContext {
   const canvas = document.createElement('canvas');
