@@ -5,6 +5,7 @@
 precision highp float;
 
 uniform mat4 u_model;         // rotation (and scale, translation) as a matrix
+uniform mat3 u_normalMatrix;  // inverse transpose of u_model's 3x3: normals stay normal under shear
 uniform mat4 u_viewProjection;
 
 in vec3 a_position;
@@ -15,7 +16,7 @@ out vec3 v_normal;
 out vec3 v_color;
 
 void main() {
-  v_normal = mat3(u_model) * a_normal;
+  v_normal = u_normalMatrix * a_normal;
   v_color = a_color;
   gl_Position = u_viewProjection * u_model * vec4(a_position, 1.0);
 }

@@ -4,7 +4,7 @@
  * and then draws each mesh with its own rotation quaternion, position and scale.
  */
 import type { ReadonlyMat4, ReadonlyQuat, ReadonlyVec3 } from 'gl-matrix';
-import { mat4 } from 'gl-matrix';
+import { mat3, mat4 } from 'gl-matrix';
 import quatVertex from '../../shaders/quat-rotate.vert?raw';
 import matrixVertex from '../../shaders/matrix-rotate.vert?raw';
 import shadeFragment from '../../shaders/shade.frag?raw';
@@ -29,6 +29,7 @@ export class MeshRenderer {
   private readonly program: WebGLProgram;
   private readonly uniforms: Map<string, WebGLUniformLocation>;
   private readonly model = new Float32Array(16);
+  private readonly normalMatrix = new Float32Array(9);
   private readonly quatAsArray = new Float32Array(4);
   private light: Light = DEFAULT_LIGHT;
 
@@ -83,8 +84,37 @@ export class MeshRenderer {
       gl.uniform1f(this.location('u_scale'), scale);
     } else {
       mat4.fromRotationTranslationScale(this.model, rotation, translation, [scale, scale, scale]);
-      gl.uniformMatrix4fv(this.location('u_model'), false, this.model);
+      this.uploadModel();
     }
+    this.submit(mesh);
+  }
+
+  /**
+   * Draws a mesh transformed by any 4×4 matrix (matrix route only): a sheared, scaled or reflected
+   * one too, which is how the lesson shows a matrix that is not a rotation.
+   */
+  drawWithMatrix(mesh: GpuMesh, model: ReadonlyMat4): void {
+    if (this.route !== 'matrix') throw new Error('drawWithMatrix needs the matrix route.');
+    this.model.set(model as ArrayLike<number>);
+    this.uploadModel();
+    // A reflection (det < 0) turns the faces' winding around: cull the other side.
+    const gl = this.gl;
+    gl.frontFace(mat4.determinant(this.model) < 0 ? gl.CW : gl.CCW);
+    this.submit(mesh);
+    gl.frontFace(gl.CCW);
+  }
+
+  private uploadModel(): void {
+    const gl = this.gl;
+    gl.uniformMatrix4fv(this.location('u_model'), false, this.model);
+    // The inverse transpose; a singular matrix has none, and its 3×3 serves (nothing is lit right).
+    if (!mat3.normalFromMat4(this.normalMatrix, this.model))
+      mat3.fromMat4(this.normalMatrix, this.model);
+    gl.uniformMatrix3fv(this.location('u_normalMatrix'), false, this.normalMatrix);
+  }
+
+  private submit(mesh: GpuMesh): void {
+    const gl = this.gl;
     // Lines have no faces to cull and no normals to light: draw them in their flat colour.
     if (mesh.mode === gl.LINES) gl.uniform1f(this.location('u_ambient'), 1);
     mesh.draw();

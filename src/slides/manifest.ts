@@ -87,6 +87,15 @@ export const slides: readonly Slide[] = [
       en: 'One orientation in four forms: Euler angles, axis–angle, a 3×3 matrix and a quaternion.',
     },
   },
+  {
+    slug: 'rotation-matrices',
+    part: 'matrices-and-euler',
+    title: { pt: 'Rotações em 3D', en: 'Rotations in 3D' },
+    summary: {
+      pt: 'Matrizes ortogonais com determinante 1: as colunas são a base girada. Edite uma entrada e veja o que quebra.',
+      en: 'Orthogonal matrices with determinant 1: the columns are the rotated basis. Edit an entry and see what breaks.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

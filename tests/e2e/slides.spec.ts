@@ -232,6 +232,31 @@ test.describe('representations: every field edits the one orientation', () => {
   });
 });
 
+test('rotation-matrices: an edited entry breaks the rotation, the nearest rotation repairs it', async ({
+  page,
+}) => {
+  const problems = await openSlide(page, 'rotation-matrices');
+  const verdict = page.locator('.matrix-readout .verdict');
+  await expect(verdict).toHaveText('✓ é uma rotação');
+  const r12 = page.locator('.matrix-fields input').nth(1);
+  await r12.fill('0,9');
+  await r12.press('Enter');
+  await expect(verdict).toHaveText('✗ não é uma rotação');
+  await expect(page.locator('.column-checks .bad').first()).toBeVisible();
+  await expect.poll(() => new URL(page.url()).searchParams.get('c2')).toMatch(/^0\.9,/);
+  await page.getByRole('button', { name: 'Rotação mais próxima' }).click();
+  await expect(verdict).toHaveText('✓ é uma rotação');
+  await expect(page.locator('.column-checks .bad')).toHaveCount(0);
+  // A reflection is named as one.
+  const r11 = page.locator('.matrix-fields input').first();
+  await page.getByRole('button', { name: 'Identidade' }).click();
+  await r11.fill('-1');
+  await r11.press('Enter');
+  await expect(page.locator('.demo-readouts')).toContainText('reflexão');
+  await expect.poll(() => distinctColours(page, page.locator('.stage-canvas'))).toBeGreaterThan(12);
+  expect(problems).toEqual([]);
+});
+
 test('the <rotation-demo> element shows a demo on a plain page', async ({ page }) => {
   const problems = watchConsole(page);
   await page.goto('./tests/e2e/harness/embed.html');

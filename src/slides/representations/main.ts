@@ -27,13 +27,7 @@ import {
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, uid } from '../../ui/dom';
-import {
-  formatAngle,
-  formatNumber,
-  parseTypedNumber,
-  radiansToUnits,
-  unitsToRadians,
-} from '../../ui/format';
+import { formatAngle, formatNumber, radiansToUnits, unitsToRadians } from '../../ui/format';
 import { heading } from '../../ui/localized';
 import { getUnits, onPreferencesChange } from '../../ui/preferences';
 import { parseRotationText, ROTATION_TOLERANCE } from '../../ui/paste-parse';
@@ -42,6 +36,7 @@ import { axisLabels, createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { choice, defineState, quaternion } from '../../ui/url-state';
 import { Choice } from '../../ui/widgets/controls';
+import { NumberFields } from '../../ui/widgets/number-fields';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 
 type QuatOrder = 'wxyz' | 'xyzw';
@@ -51,115 +46,6 @@ const STATE = defineState({
   seq: choice(EULER_SEQUENCES, 'ZYX'),
   order: choice(['wxyz', 'xyzw'] as const, 'wxyz'),
 });
-
-/** A row of number fields with one shared error line. */
-class NumberFields {
-  readonly element: HTMLElement;
-  readonly inputs: HTMLInputElement[];
-  private readonly error: HTMLElement;
-  private errorText: Bilingual | null = null;
-  /** The fields' text as last written, to tell an edit from a look. */
-  private shown = '';
-
-  constructor(labels: readonly string[], className: string, onCommit: () => void) {
-    const errorId = uid('fields-error');
-    this.error = h('p', { className: 'field-error', id: errorId, role: 'alert' });
-    this.inputs = labels.map((label) =>
-      h('input', {
-        type: 'text',
-        inputmode: 'decimal',
-        autocomplete: 'off',
-        spellcheck: 'false',
-        'aria-label': label,
-        'aria-describedby': errorId,
-        className: 'number-field',
-      }),
-    );
-    // A group commits as a whole: on Enter, or when focus leaves the group, and only if its text
-    // changed since it was last shown, so typing x, y, z one by one does not turn the model at
-    // every field, and Enter followed by leaving the field commits once.
-    const commitIfChanged = () => {
-      if (this.text() !== this.shown) onCommit();
-    };
-    for (const input of this.inputs) {
-      input.addEventListener('keydown', (event) => {
-        if (event.key === 'Enter') commitIfChanged();
-      });
-    }
-    this.element = h(
-      'div',
-      { className: `number-fields ${className}` },
-      ...labels.map((label, i) =>
-        h(
-          'label',
-          { className: 'number-label' },
-          h('span', {}, label),
-          this.inputs[i] as HTMLInputElement,
-        ),
-      ),
-    );
-    this.element.append(this.error);
-    this.element.addEventListener('focusout', (event) => {
-      const next = event.relatedTarget as Node | null;
-      if (!next || !this.element.contains(next)) commitIfChanged();
-    });
-    onPreferencesChange(() => this.renderError());
-  }
-
-  /** The typed numbers, or null (and the bad fields marked) when one is not a number. */
-  read(): number[] | null {
-    const values = this.inputs.map((input) => parseTypedNumber(input.value));
-    let ok = true;
-    values.forEach((value, i) => {
-      const bad = !Number.isFinite(value);
-      this.inputs[i]?.toggleAttribute('aria-invalid', bad);
-      if (bad) ok = false;
-    });
-    if (!ok)
-      this.fail({
-        pt: 'Cada campo precisa de um número (como 0,5 ou −12).',
-        en: 'Each field needs a number (such as 0.5 or −12).',
-      });
-    return ok ? values : null;
-  }
-
-  /** Renames the fields (visible label and accessible name). */
-  setLabels(labels: readonly string[]): void {
-    this.inputs.forEach((input, i) => {
-      const label = labels[i] ?? '';
-      input.setAttribute('aria-label', label);
-      const span = input.parentElement?.querySelector('span');
-      if (span) span.textContent = label;
-    });
-  }
-
-  /** Shows values; the field being typed in is left alone unless `force` (after a commit). */
-  write(values: readonly number[], digits: number, force = false): void {
-    values.forEach((value, i) => {
-      const input = this.inputs[i];
-      if (input && (force || document.activeElement !== input)) {
-        input.value = formatNumber(value, digits);
-      }
-      input?.removeAttribute('aria-invalid');
-    });
-    this.shown = this.text();
-  }
-
-  private text(): string {
-    return this.inputs.map((input) => input.value).join('\u0000');
-  }
-
-  fail(message: Bilingual | null, mark = false): void {
-    this.errorText = message;
-    if (mark) for (const input of this.inputs) input.setAttribute('aria-invalid', 'true');
-    this.renderError();
-  }
-
-  private renderError(): void {
-    this.error.textContent = this.errorText ? t(this.errorText) : '';
-    this.error.hidden = !this.errorText;
-  }
-}
 
 mountSlide((context) => {
   const url = bindUrlState(STATE, context);

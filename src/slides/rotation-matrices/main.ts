@@ -1,0 +1,265 @@
+/**
+ * Slide 3, "Rotações em 3D": a rotation matrix is orthogonal with determinant 1, and its columns
+ * are the rotated basis. The reader edits any entry and sees the properties break (the checks turn
+ * red, the cube shears or stretches), then repairs it with the nearest rotation.
+ */
+import 'katex/dist/katex.min.css';
+import { mat4 } from 'gl-matrix';
+import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { AXIS_COLORS, createArrow, createCube, MeshBuilder, type Mesh } from '../../gl/geometry';
+import { MeshRenderer } from '../../gl/renderer';
+import {
+  determinant,
+  greatCircleRotation,
+  mat3FromEuler,
+  mat3FromQuat,
+  randomUnitQuat,
+  reorthonormalize,
+  seededRandom,
+} from '../../math';
+import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/dom';
+import { formatNumber } from '../../ui/format';
+import { heading } from '../../ui/localized';
+import { onPreferencesChange } from '../../ui/preferences';
+import { mountSlide } from '../../ui/shell';
+import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
+import { t, type Bilingual } from '../../ui/strings';
+import { defineState, vector3 } from '../../ui/url-state';
+import { NumberFields } from '../../ui/widgets/number-fields';
+import { MatrixReadout } from '../../ui/widgets/readouts';
+
+const deg = (d: number) => (d * Math.PI) / 180;
+const START = mat3FromEuler(new Float64Array(9), [deg(35), deg(-20), deg(15)], 'ZYX');
+const column = (m: ArrayLike<number>, c: number) =>
+  [m[3 * c] as number, m[3 * c + 1] as number, m[3 * c + 2] as number] as const;
+const LIMIT = { min: -100, max: 100 };
+/** Column arrows are drawn this many times the column's length, to reach out of the unit cube. */
+const ARROW = 1.6;
+const WORLD_AXIS = 2.4;
+
+/** The world's axes as thin lines through the origin, X red, Y green, Z blue: a faint reference. */
+function worldAxes(length: number): Mesh {
+  const lines = new MeshBuilder('lines');
+  AXIS_COLORS.forEach((color, i) => {
+    const end = [0, 0, 0].map((_, k) => (k === i ? length : 0)) as [number, number, number];
+    lines.segment([-end[0], -end[1], -end[2]], end, color);
+  });
+  return lines.build();
+}
+
+const STATE = defineState({
+  c1: vector3({ default: column(START, 0), ...LIMIT }),
+  c2: vector3({ default: column(START, 1), ...LIMIT }),
+  c3: vector3({ default: column(START, 2), ...LIMIT }),
+});
+
+mountSlide((context) => {
+  const url = bindUrlState(STATE, context);
+  const values = url.values;
+  /** The matrix shown (column-major), possibly not a rotation. */
+  const m = new Float64Array(9);
+  const load = () => {
+    [values.c1, values.c2, values.c3].forEach((c, i) => m.set(c, 3 * i));
+  };
+  load();
+
+  let rotated: MeshRenderer | undefined;
+  let matrixRoute: MeshRenderer | undefined;
+  let cube: GpuMesh | undefined;
+  let axes: GpuMesh | undefined;
+  let arrows: GpuMesh[] = [];
+  const model = mat4.create();
+  const stage = createStage(
+    context.stage,
+    {
+      pt: 'Um cubo transformado pela matriz, com as três colunas desenhadas como setas a partir da origem.',
+      en: 'A cube transformed by the matrix, with its three columns drawn as arrows from the origin.',
+    },
+    {
+      setup(gl) {
+        rotated = new MeshRenderer(gl, 'quaternion');
+        matrixRoute = new MeshRenderer(gl, 'matrix');
+        cube = createGpuMesh(gl, createCube(1));
+        axes = createGpuMesh(gl, worldAxes(WORLD_AXIS));
+        arrows = AXIS_COLORS.map((color) =>
+          createGpuMesh(
+            gl,
+            createArrow(1, color, { shaftRadius: 0.035, headRadius: 0.09, headLength: 0.22 }),
+          ),
+        );
+      },
+      draw(gl, _frame, viewProjection) {
+        gl.clearColor(0.97, 0.965, 0.95, 1);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        if (!rotated || !matrixRoute || !cube || !axes) return;
+        // The cube through the matrix itself (any matrix: the matrix route).
+        for (let c = 0; c < 3; c++)
+          for (let r = 0; r < 3; r++) model[4 * c + r] = m[3 * c + r] as number;
+        matrixRoute.begin(viewProjection);
+        matrixRoute.drawWithMatrix(cube, model);
+        // The world axes, thin and faint, and each column as an arrow of its own length.
+        rotated.begin(viewProjection, { ambient: 0.6 });
+        rotated.draw(axes, [0, 0, 0, 1], [0, 0, 0], 1);
+        arrows.forEach((arrow, i) => {
+          const c = column(m, i);
+          const length = Math.hypot(...c);
+          if (length < 1e-9) return;
+          rotated?.draw(
+            arrow,
+            greatCircleRotation(new Float64Array(4), [0, 0, 1], c),
+            [0, 0, 0],
+            ARROW * length,
+          );
+        });
+      },
+      teardown() {
+        rotated?.dispose();
+        matrixRoute?.dispose();
+        cube?.dispose();
+        axes?.dispose();
+        for (const arrow of arrows) arrow.dispose();
+      },
+    },
+    { azimuth: deg(-40), elevation: deg(24), distance: 7.5, target: [0, 0, 0] },
+  );
+  const columnLabels: StageLabel[] = [0, 1, 2].map((i) => ({
+    text: `c${'₁₂₃'[i]}`,
+    className: `axis-${'xyz'[i]}`,
+    at: () => {
+      const c = column(m, i);
+      const reach = ARROW * 1.1;
+      return [c[0] * reach, c[1] * reach, c[2] * reach];
+    },
+  }));
+  stage?.setLabels([
+    ...axisLabels(WORLD_AXIS / 1.12).map((l) => ({ ...l, className: `${l.className} faint` })),
+    ...columnLabels,
+  ]);
+
+  const fields = new NumberFields(
+    ['r11', 'r12', 'r13', 'r21', 'r22', 'r23', 'r31', 'r32', 'r33'],
+    'matrix-fields',
+    () => {
+      const rows = fields.read();
+      if (!rows) return;
+      if (rows.some((v) => Math.abs(v) > LIMIT.max)) {
+        fields.fail(
+          { pt: 'Use entradas entre −100 e 100.', en: 'Use entries between −100 and 100.' },
+          true,
+        );
+        return;
+      }
+      for (let r = 0; r < 3; r++)
+        for (let c = 0; c < 3; c++) m[3 * c + r] = rows[3 * r + c] as number;
+      changed(true);
+    },
+  );
+  const checks = new MatrixReadout(3, { showEntries: false });
+  const columnsInfo = h('div', { className: 'column-checks' });
+  const reflection = h('p', { className: 'readout-line' });
+
+  const button = (label: Bilingual, action: () => void) => {
+    const element = h('button', { type: 'button' });
+    element.addEventListener('click', action);
+    const render = () => (element.textContent = t(label));
+    render();
+    onPreferencesChange(render);
+    return element;
+  };
+  const repair = button({ pt: 'Rotação mais próxima', en: 'Nearest rotation' }, () => {
+    reorthonormalize(m, m);
+    changed(false);
+  });
+  const identity = button({ pt: 'Identidade', en: 'Identity' }, () => {
+    m.set([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    changed(false);
+  });
+  let seed = Date.now() >>> 0;
+  const random = button({ pt: 'Rotação ao acaso', en: 'Random rotation' }, () => {
+    seed = (seed + 0x9e3779b9) >>> 0;
+    mat3FromQuat(m, randomUnitQuat(new Float64Array(4), seededRandom(seed)));
+    changed(false);
+  });
+
+  function changed(typed: boolean): void {
+    values.c1 = column(m, 0);
+    values.c2 = column(m, 1);
+    values.c3 = column(m, 2);
+    url.save();
+    render(!typed);
+    stage?.requestRender();
+  }
+
+  function render(force = true): void {
+    fields.write(
+      [0, 1, 2].flatMap((r) => [m[r] as number, m[3 + r] as number, m[6 + r] as number]),
+      4,
+      force,
+    );
+    checks.set(m);
+    const c = [column(m, 0), column(m, 1), column(m, 2)] as const;
+    const dot = (a: readonly [number, number, number], b: readonly [number, number, number]) =>
+      a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    const row = (text: string, value: number, target: number) =>
+      h(
+        'span',
+        { className: Math.abs(value - target) < 1e-6 ? 'check' : 'check bad' },
+        `${text} = ${formatNumber(value, 3)}`,
+      );
+    columnsInfo.replaceChildren(
+      h(
+        'p',
+        { className: 'readout-line' },
+        t({ pt: 'Colunas unitárias:', en: 'Unit columns:' }),
+        ' ',
+        ...c.flatMap((v, i) => [row(`|c${'₁₂₃'[i]}|`, Math.hypot(...v), 1), ' ']),
+      ),
+      h(
+        'p',
+        { className: 'readout-line' },
+        t({ pt: 'Colunas perpendiculares:', en: 'Perpendicular columns:' }),
+        ' ',
+        row('c₁·c₂', dot(c[0], c[1]), 0),
+        ' ',
+        row('c₁·c₃', dot(c[0], c[2]), 0),
+        ' ',
+        row('c₂·c₃', dot(c[1], c[2]), 0),
+      ),
+    );
+    const det = determinant(m);
+    reflection.textContent =
+      det < 0
+        ? t({
+            pt: 'det R < 0: é uma reflexão, não uma rotação (o cubo aparece espelhado).',
+            en: 'det R < 0: a reflection, not a rotation (the cube is mirrored).',
+          })
+        : '';
+    context.announce(checks.element.textContent ?? '');
+  }
+
+  context.controls.append(
+    h(
+      'section',
+      { className: 'representation' },
+      heading({ pt: 'A matriz R (edite qualquer entrada)', en: 'The matrix R (edit any entry)' }),
+      fields.element,
+    ),
+    h('div', { className: 'button-row' }, repair, identity, random),
+  );
+  context.readouts.append(
+    heading({ pt: 'Propriedades', en: 'Properties' }),
+    checks.element,
+    columnsInfo,
+    reflection,
+  );
+  onPreferencesChange(() => render(false));
+  render();
+
+  return {
+    dispose() {
+      stage?.dispose();
+      checks.dispose();
+    },
+  };
+});
