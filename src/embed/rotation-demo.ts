@@ -8,8 +8,10 @@
  * `height` (CSS length before the demo reports its own; default 900px), and any of the slide's own
  * state keys as `data-*` attributes (e.g. `data-j1="45"`).
  */
+import { RESERVED_KEYS } from '../ui/url-state';
+
 const SLUG = /^[a-z0-9]+(-[a-z0-9]+)*$/;
-const RESERVED = new Set(['lang', 'embed', 'units']);
+const RESERVED = new Set<string>(RESERVED_KEYS);
 
 export class RotationDemo extends HTMLElement {
   static observedAttributes = ['slide', 'lang', 'units', 'height'];

@@ -7,11 +7,9 @@
  * titles come from `CURRICULUM.md`; the order of rows is the order of the lesson.
  */
 
-/** A string in both of the site's languages. */
-export interface Bilingual {
-  readonly pt: string;
-  readonly en: string;
-}
+import type { Bilingual } from '../ui/bilingual';
+
+export type { Bilingual };
 
 /** The three parts the lecture is divided into. */
 export type PartId = 'matrices-and-euler' | 'quaternions' | 'interpolation';

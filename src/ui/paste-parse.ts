@@ -10,11 +10,9 @@
  * refused with a message saying so.
  */
 import { determinant, orthogonalityError } from '../math';
+import type { Bilingual } from './bilingual';
 
-export interface Bilingual {
-  readonly pt: string;
-  readonly en: string;
-}
+export type { Bilingual };
 
 /** Both ‖RRᵀ − I‖ and |det R − 1| at most this: a rotation (pasted values are often rounded). */
 export const ROTATION_TOLERANCE = 1e-3;

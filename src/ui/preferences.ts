@@ -97,6 +97,3 @@ export function onPreferencesChange(listener: Listener): () => void {
   listeners.add(listener);
   return () => listeners.delete(listener);
 }
-
-/** The reserved query keys every page understands (not a demo's own state). */
-export const RESERVED_KEYS = ['lang', 'embed', 'units'] as const;

@@ -4,11 +4,9 @@
  */
 import type { Language } from './preferences';
 import { getLanguage } from './preferences';
+import type { Bilingual } from './bilingual';
 
-export interface Bilingual {
-  readonly pt: string;
-  readonly en: string;
-}
+export type { Bilingual };
 
 export const STRINGS = {
   lessonTitle: { pt: 'Rotações e quatérnios', en: 'Rotations and quaternions' },

@@ -20,15 +20,13 @@
  *   hex or decimal commas. Out-of-range values are clamped, with a 'clamped' notice.
  */
 import { normalizeQuat } from '../math';
+import type { Bilingual } from './bilingual';
+
+export type { Bilingual };
 
 /** Keys every page understands; a demo's schema never claims them and `parse` ignores them. */
 export const RESERVED_KEYS = ['lang', 'embed', 'units'] as const;
 export type ReservedKey = (typeof RESERVED_KEYS)[number];
-
-export interface Bilingual {
-  readonly pt: string;
-  readonly en: string;
-}
 
 export type NoticeKind = 'unknown' | 'invalid' | 'clamped' | 'normalized';
 
