@@ -161,6 +161,39 @@ export function quatFromEuler(out: quat, angles: ReadonlyVec3, seq: EulerSequenc
   return out;
 }
 
+/**
+ * The pose part-way through an Euler convention's three rotations, applied one after another in
+ * letter order: `progress` in [0, 3] counts the rotations done (1.5 = the first done and half of the
+ * second). Intrinsic conventions turn about the body's axes (each new factor on the right),
+ * extrinsic ones about the world's (each new factor on the left). At 3 it is quatFromEuler.
+ */
+export function quatFromEulerPartial(
+  out: quat,
+  angles: ReadonlyVec3,
+  seq: EulerSequence,
+  progress: number,
+): quat {
+  const { axes, intrinsic } = info(seq);
+  identityQuat(out);
+  for (let k = 0; k < 3; k++) {
+    const done = Math.min(1, Math.max(0, progress - k));
+    if (done === 0) break;
+    quatFromAxisIndex(elementary, axes[k] as AxisIndex, (angles[k] as number) * done);
+    if (intrinsic) hamilton(out, out, elementary);
+    else hamilton(out, elementary, out);
+  }
+  return out;
+}
+
+/**
+ * The same rotation read the other way: intrinsic 'ABC' (a, b, c) equals extrinsic 'cba' (c, b, a),
+ * and the other way round. The angles go with the letters, so they are reversed too.
+ */
+export function oppositeReading(seq: EulerSequence): EulerSequence {
+  const reversed = seq.split('').reverse().join('');
+  return (isIntrinsic(seq) ? reversed.toLowerCase() : reversed.toUpperCase()) as EulerSequence;
+}
+
 const viaQuat: quat = new Float64Array(4);
 
 /** The rotation matrix (column-major) of Euler angles in the given convention. */

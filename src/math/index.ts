@@ -6,6 +6,7 @@
  * in radians; Euler conventions as in scipy.spatial.transform.Rotation. Every function writes into
  * its first argument `out` (which may alias an input) and returns it, without allocating. Use
  * Float64Array or plain arrays for precision: gl-matrix's own `create()` gives Float32Array.
+ * The one exception is `symbolic.ts`, which builds formulas for display and allocates freely.
  */
 export * from './quat';
 export * from './euler';
@@ -15,3 +16,4 @@ export * from './complex';
 export * from './sphere';
 export * from './arcball';
 export * from './random';
+export * from './symbolic';

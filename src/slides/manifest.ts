@@ -94,6 +94,24 @@ export const slides: readonly Slide[] = [
       en: 'Orthogonal matrices with determinant 1: the columns are the rotated basis. Edit an entry and see what breaks.',
     },
   },
+  {
+    slug: 'euler-matrices',
+    part: 'matrices-and-euler',
+    title: { pt: 'Ângulos de Euler e matrizes', en: 'Euler angles and matrices' },
+    summary: {
+      pt: 'Três ângulos, três rotações elementares, um produto: a matriz escrita termo a termo nas 24 convenções, e a forma transposta da aula.',
+      en: 'Three angles, three elementary rotations, one product: the matrix written out in all 24 conventions, and the lecture’s transposed form.',
+    },
+  },
+  {
+    slug: 'euler-sequences',
+    part: 'matrices-and-euler',
+    title: { pt: 'Sequências de Euler', en: 'Euler sequences' },
+    summary: {
+      pt: 'As 12 sequências de eixos, cada uma intrínseca ou extrínseca: 24 convenções, e por que XYZ intrínseca é zyx extrínseca ao contrário.',
+      en: 'The 12 axis sequences, each intrinsic or extrinsic: 24 conventions, and why intrinsic XYZ is extrinsic zyx backwards.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

@@ -23,6 +23,8 @@ export interface DemoContext {
   readonly controls: HTMLElement;
   /** Where live numbers go. */
   readonly readouts: HTMLElement;
+  /** A full-width row under the stage and the side column, for wide formulas. Empty is hidden. */
+  readonly wide: HTMLElement;
   /** Whether the page is shown alone in an iframe (`?embed=1`). */
   readonly embedded: boolean;
   /** Says a short summary to screen readers, politely and at most about once a second. */
@@ -54,6 +56,7 @@ export function mountSlide(createDemo: (context: DemoContext) => Demo): MountedS
   const stage = demoSection.querySelector('.demo-stage') as HTMLElement;
   const controls = demoSection.querySelector('.demo-controls') as HTMLElement;
   const readouts = demoSection.querySelector('.demo-readouts') as HTMLElement;
+  const wide = demoSection.querySelector('.demo-wide') as HTMLElement;
 
   const announcer = h('div', {
     className: 'visually-hidden',
@@ -70,6 +73,7 @@ export function mountSlide(createDemo: (context: DemoContext) => Demo): MountedS
     stage,
     controls,
     readouts,
+    wide,
     embedded,
     announce(text) {
       // Said once things settle (1 s without a change), not at every step of a drag.

@@ -6,7 +6,7 @@
 import 'katex/dist/katex.min.css';
 import { mat4 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
-import { AXIS_COLORS, createArrow, createCube, MeshBuilder, type Mesh } from '../../gl/geometry';
+import { AXIS_COLORS, createArrow, createAxisLines, createCube } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
 import {
   determinant,
@@ -37,16 +37,6 @@ const LIMIT = { min: -100, max: 100 };
 /** Column arrows are drawn this many times the column's length, to reach out of the unit cube. */
 const ARROW = 1.6;
 const WORLD_AXIS = 2.4;
-
-/** The world's axes as thin lines through the origin, X red, Y green, Z blue: a faint reference. */
-function worldAxes(length: number): Mesh {
-  const lines = new MeshBuilder('lines');
-  AXIS_COLORS.forEach((color, i) => {
-    const end = [0, 0, 0].map((_, k) => (k === i ? length : 0)) as [number, number, number];
-    lines.segment([-end[0], -end[1], -end[2]], end, color);
-  });
-  return lines.build();
-}
 
 const STATE = defineState({
   c1: vector3({ default: column(START, 0), ...LIMIT }),
@@ -81,7 +71,7 @@ mountSlide((context) => {
         rotated = new MeshRenderer(gl, 'quaternion');
         matrixRoute = new MeshRenderer(gl, 'matrix');
         cube = createGpuMesh(gl, createCube(1));
-        axes = createGpuMesh(gl, worldAxes(WORLD_AXIS));
+        axes = createGpuMesh(gl, createAxisLines(WORLD_AXIS));
         arrows = AXIS_COLORS.map((color) =>
           createGpuMesh(
             gl,

@@ -33,6 +33,8 @@ export class AngleSlider {
   private readonly error: HTMLElement;
   private value: number;
   private errorMessage: { text: Bilingual; values: Record<string, string> } | null = null;
+  private label: Bilingual;
+  private readonly swatch: HTMLElement;
   private readonly unsubscribe: () => void;
 
   constructor(private readonly options: AngleSliderOptions) {
@@ -50,17 +52,13 @@ export class AngleSlider {
     });
     this.unitText = h('span', { className: 'unit', 'aria-hidden': 'true' });
     this.error = h('span', { className: 'field-error', id: `${id}-error`, role: 'status' });
-    const swatch = options.axis
-      ? h(
-          'span',
-          { className: `axis-tag axis-${options.axis}`, 'aria-hidden': 'true' },
-          options.axis.toUpperCase(),
-        )
-      : null;
+    this.label = options.label;
+    this.swatch = h('span', { className: 'axis-tag', 'aria-hidden': 'true' });
+    this.showAxis(options.axis);
     this.element = h(
       'div',
       { className: 'angle-slider' },
-      h('label', { for: id }, swatch, this.labelText),
+      h('label', { for: id }, this.swatch, this.labelText),
       h('div', { className: 'angle-inputs' }, this.range, this.number, this.unitText),
       this.error,
     );
@@ -85,9 +83,22 @@ export class AngleSlider {
     if (notify) this.options.onInput(this.value);
   }
 
+  /** Renames the slider, and changes or removes its axis swatch (when the axis it turns about changes). */
+  setLabel(label: Bilingual, axis?: 'x' | 'y' | 'z'): void {
+    this.label = label;
+    this.showAxis(axis);
+    this.render();
+  }
+
   dispose(): void {
     this.unsubscribe();
     this.element.remove();
+  }
+
+  private showAxis(axis: 'x' | 'y' | 'z' | undefined): void {
+    this.swatch.className = axis ? `axis-tag axis-${axis}` : 'axis-tag';
+    this.swatch.hidden = !axis;
+    this.swatch.textContent = axis ? axis.toUpperCase() : '';
   }
 
   private commitTyped(): void {
@@ -126,7 +137,7 @@ export class AngleSlider {
   private render(): void {
     const units = getUnits();
     const degrees = units === 'deg';
-    this.labelText.textContent = t(this.options.label);
+    this.labelText.textContent = t(this.label);
     this.range.min = String(radiansToUnits(this.options.minRadians));
     this.range.max = String(radiansToUnits(this.options.maxRadians));
     this.range.step = degrees ? '0.5' : '0.005';
@@ -137,7 +148,7 @@ export class AngleSlider {
     }
     this.number.setAttribute(
       'aria-label',
-      `${t(this.options.label)} (${degrees ? t('degrees') : t('radians')})`,
+      `${t(this.label)} (${degrees ? t('degrees') : t('radians')})`,
     );
     this.unitText.textContent = degrees ? '°' : 'rad';
     // The message follows the language (and, for a clamp, shows the value taken in current units).

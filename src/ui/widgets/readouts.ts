@@ -8,6 +8,7 @@ import { h } from '../dom';
 import { formatNumber } from '../format';
 import { onPreferencesChange } from '../preferences';
 import { t } from '../strings';
+import { MatrixGrid } from './matrix-grid';
 
 /** q = q0 + q1 i + q2 j + q3 k, shown with the scalar first and saying so. */
 export class QuaternionReadout {
@@ -72,7 +73,7 @@ export class QuaternionReadout {
 /** A 3×3 matrix (column-major in memory, shown in rows) with live rotation checks. */
 export class MatrixReadout {
   readonly element: HTMLElement;
-  private readonly cells: HTMLElement[] = [];
+  private readonly grid = new MatrixGrid();
   private readonly orthogonality: HTMLElement;
   private readonly det: HTMLElement;
   private readonly verdict: HTMLElement;
@@ -84,23 +85,13 @@ export class MatrixReadout {
     private readonly digits = 3,
     { showEntries = true } = {},
   ) {
-    const grid = h('div', { className: 'matrix-grid', role: 'table' });
-    for (let r = 0; r < 3; r++) {
-      const row = h('div', { role: 'row', className: 'matrix-row' });
-      for (let c = 0; c < 3; c++) {
-        const cell = h('span', { role: 'cell', className: 'value' });
-        this.cells[3 * c + r] = cell;
-        row.append(cell);
-      }
-      grid.append(row);
-    }
     this.orthogonality = h('span', { className: 'check' });
     this.det = h('span', { className: 'check' });
     this.verdict = h('span', { className: 'verdict' });
     this.element = h(
       'figure',
       { className: 'readout matrix-readout' },
-      showEntries ? h('div', { className: 'matrix-brackets' }, grid) : null,
+      showEntries ? this.grid.element : null,
       h('figcaption', {}, this.orthogonality, this.det, this.verdict),
     );
     this.unsubscribe = onPreferencesChange(() => this.render());
@@ -117,12 +108,12 @@ export class MatrixReadout {
   }
 
   private render(): void {
-    for (let i = 0; i < 9; i++) {
-      (this.cells[i] as HTMLElement).textContent = formatNumber(
-        this.value[i] as number,
-        this.digits,
-      );
-    }
+    // Stored column-major, shown row by row.
+    this.grid.set(
+      [0, 1, 2].flatMap((r) =>
+        [0, 1, 2].map((c) => formatNumber(this.value[3 * c + r] as number, this.digits)),
+      ),
+    );
     const error = orthogonalityError(this.value);
     const det = determinant(this.value);
     const orthogonal = error < 1e-6;

@@ -86,6 +86,12 @@ const cases: Case[] = [
     call: f(math.quatFromEuler),
   },
   {
+    name: 'quatFromEulerPartial',
+    outSize: 4,
+    inputs: fc.tuple(vec3Arb(10), seq(), fc.double({ min: -1, max: 4, noNaN: true })),
+    call: f(math.quatFromEulerPartial),
+  },
+  {
     name: 'mat3FromEuler',
     outSize: 9,
     inputs: fc.tuple(vec3Arb(10), seq()),

@@ -10,8 +10,10 @@ import {
   mat3FromAxisIndex,
   mat3FromEuler,
   mat3FromQuat,
+  oppositeReading,
   parseEulerSequence,
   quatFromEuler,
+  quatFromEulerPartial,
   sameRotation,
   wrapAngle,
   type EulerSequence,
@@ -380,6 +382,47 @@ describe('wrapAngle', () => {
         expect(Math.abs(w)).toBeLessThanOrEqual(Math.PI);
         expect(Math.cos(w)).toBeCloseTo(Math.cos(a), 9);
         expect(Math.sin(w)).toBeCloseTo(Math.sin(a), 9);
+      }),
+      RUNS,
+    );
+  });
+});
+
+describe('quatFromEulerPartial and oppositeReading', () => {
+  it('ends at quatFromEuler and starts at the identity, in every convention', () => {
+    fc.assert(
+      fc.property(sequence(), fc.tuple(angle(), angle(), angle()), (seq, angles) => {
+        const whole = quatFromEuler(q4(), angles, seq);
+        expectSameRotation(quatFromEulerPartial(q4(), angles, seq, 3), whole);
+        expectSameRotation(quatFromEulerPartial(q4(), angles, seq, 7), whole);
+        expectSameRotation(quatFromEulerPartial(q4(), angles, seq, 0), [0, 0, 0, 1]);
+      }),
+      RUNS,
+    );
+  });
+
+  it('after one and a half steps, has turned the first angle and half the second', () => {
+    const angles = [deg(30), deg(50), deg(-70)] as const;
+    const first = quatFromEuler(q4(), [angles[0], 0, 0], 'XYZ');
+    const half = quatFromEuler(q4(), [angles[0], angles[1] / 2, 0], 'XYZ');
+    expectSameRotation(quatFromEulerPartial(q4(), angles, 'XYZ', 1), first);
+    expectSameRotation(quatFromEulerPartial(q4(), angles, 'XYZ', 1.5), half);
+    // Extrinsic: the second turn is about the world's y, so it multiplies on the left.
+    const worldHalf = quatFromEuler(q4(), [angles[0], angles[1] / 2, 0], 'xyz');
+    expectSameRotation(quatFromEulerPartial(q4(), angles, 'xyz', 1.5), worldHalf);
+  });
+
+  it('reads intrinsic ABC (a, b, c) as extrinsic cba (c, b, a), and back', () => {
+    expect(oppositeReading('XYZ')).toBe('zyx');
+    expect(oppositeReading('zxz')).toBe('ZXZ');
+    fc.assert(
+      fc.property(sequence(), fc.tuple(angle(), angle(), angle()), (seq, [a, b, c]) => {
+        const other = oppositeReading(seq);
+        expect(oppositeReading(other)).toBe(seq);
+        expectSameRotation(
+          quatFromEuler(q4(), [c, b, a], other),
+          quatFromEuler(q4(), [a, b, c], seq),
+        );
       }),
       RUNS,
     );
