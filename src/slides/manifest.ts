@@ -112,6 +112,33 @@ export const slides: readonly Slide[] = [
       en: 'The 12 axis sequences, each intrinsic or extrinsic: 24 conventions, and why intrinsic XYZ is extrinsic zyx backwards.',
     },
   },
+  {
+    slug: 'rotating-points',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios unitários e rotações', en: 'Unit quaternions and rotations' },
+    summary: {
+      pt: 'p′ = r p r⁻¹ passo a passo: o produto intermediário não é um ponto, o final volta a ter parte escalar zero.',
+      en: 'p′ = r p r⁻¹ step by step: the middle product is not a point, the final one has zero scalar part again.',
+    },
+  },
+  {
+    slug: 'quaternion-to-matrix',
+    part: 'quaternions',
+    title: { pt: 'Quatérnio para matriz', en: 'Quaternion to matrix' },
+    summary: {
+      pt: 'A matriz de rotação de um quatérnio unitário, conferida pelo sanduíche, e a forma transposta da aula.',
+      en: 'The rotation matrix of a unit quaternion, checked against the sandwich, and the lecture’s transposed form.',
+    },
+  },
+  {
+    slug: 'quaternion-to-axis-angle',
+    part: 'quaternions',
+    title: { pt: 'Quatérnio para eixo-ângulo', en: 'Quaternion to axis–angle' },
+    summary: {
+      pt: 'θ = 2 acos q₀ perde a precisão perto de θ = 0 e o eixo vira 0/0; 2 atan2(|v|, q₀) não.',
+      en: 'θ = 2 acos q₀ loses precision near θ = 0 and its axis becomes 0/0; 2 atan2(|v|, q₀) does not.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

@@ -61,3 +61,26 @@ export function parseTypedNumber(text: string): number {
   if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(cleaned)) return NaN;
   return Number(cleaned);
 }
+
+/** Components in parentheses, separated so the decimal mark is not confused: "(0,5; 1)" or "(0.5, 1)". */
+export function formatTuple(
+  values: ArrayLike<number>,
+  digits = 3,
+  language: Language = getLanguage(),
+): string {
+  const parts = Array.from(values, (v) => formatNumber(v, digits, language));
+  return `(${parts.join(language === 'pt' ? '; ' : ', ')})`;
+}
+
+/**
+ * A quaternion stored [x, y, z, w] written as the lecture does, scalar first: ⟨q0, (q1, q2, q3)⟩.
+ */
+export function formatQuaternion(
+  q: ArrayLike<number>,
+  digits = 3,
+  language: Language = getLanguage(),
+): string {
+  const vector = formatTuple([q[0] as number, q[1] as number, q[2] as number], digits, language);
+  const separator = language === 'pt' ? '; ' : ', ';
+  return `⟨${formatNumber(q[3] as number, digits, language)}${separator}${vector}⟩`;
+}

@@ -50,7 +50,7 @@ export type Decoded<T> =
   | { readonly ok: false; readonly message: Bilingual };
 
 export type FieldType =
-  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3';
+  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3' | 'direction';
 
 export interface Field<T> {
   readonly type: FieldType;
@@ -467,6 +467,56 @@ export function quaternion(options: { default: QuatTuple }): Field<QuatTuple> {
     },
     encode(value) {
       return format((isFiniteTuple(value, 4) && unitTuple(value)) || fallback);
+    },
+  };
+}
+
+/**
+ * A direction (a unit 3-vector, such as a rotation axis), `x,y,z` in the URL with 6 decimals. Read
+ * values are normalized (a 'normalized' notice unless the length was within 1e-5 of 1); the zero
+ * vector is invalid.
+ */
+export function direction(options: { default: Vec3Tuple }): Field<Vec3Tuple> {
+  const unit = (v: readonly number[]): Vec3Tuple | undefined => {
+    const [x = 0, y = 0, z = 0] = v;
+    const length = Math.hypot(x, y, z);
+    if (!(length > 0) || !Number.isFinite(length)) return undefined;
+    return [x / length + 0, y / length + 0, z / length + 0];
+  };
+  checkDefault(isFiniteTuple(options.default, 3), 'direction', options.default);
+  const fallback = unit(options.default);
+  if (!fallback) throw new RangeError('direction: the default must not be the zero vector.');
+  const format = (v: Vec3Tuple) => v.map((c) => formatDecimal(c, QUAT_DECIMALS)).join(',');
+  const expected = {
+    pt: 'três números x,y,z separados por vírgulas, não todos zero',
+    en: 'three comma-separated numbers x,y,z, not all zero',
+  };
+  return {
+    type: 'direction',
+    default: fallback,
+    decode(raw, key) {
+      const v = readComponents(raw, 3);
+      if (!v) return invalid(raw, key, expected, format(fallback));
+      const value = unit(v);
+      if (!value)
+        return invalid(raw, key, expected, format(fallback), {
+          pt: ' O vetor nulo não tem direção.',
+          en: ' The zero vector has no direction.',
+        });
+      const length = Math.hypot(...v);
+      if (Math.abs(length - 1) <= UNIT_TOLERANCE) return { ok: true, value };
+      return {
+        ok: true,
+        value,
+        kind: 'normalized',
+        message: {
+          pt: `A direção ${quote(raw)} do parâmetro "${key}" não tinha comprimento 1 (tinha ${show(length).pt}) e foi normalizada.`,
+          en: `The direction ${quote(raw)} of parameter "${key}" did not have unit length (it had ${show(length).en}) and was normalized.`,
+        },
+      };
+    },
+    encode(value) {
+      return format((isFiniteTuple(value, 3) && unit(value)) || fallback);
     },
   };
 }

@@ -6,6 +6,7 @@ import {
   boolean,
   choice,
   defineState,
+  direction,
   integer,
   mergeSearch,
   number,
@@ -368,6 +369,31 @@ describe('quaternion URL form', () => {
       }),
       RUNS,
     );
+  });
+});
+
+describe('direction', () => {
+  const axis = defineState({ a: direction({ default: [0, 0, 2] }) });
+  it('normalizes what it reads, and says so when the length was not 1', () => {
+    expect(axis.parse('a=0,3,4').values.a).toEqual([0, 0.6, 0.8]);
+    expect(axis.parse('a=0,3,4').notices.map((n) => n.kind)).toEqual(['normalized']);
+    expect(axis.parse('a=0,0.6,0.8').notices).toEqual([]);
+    expect(axis.parse('').values.a).toEqual([0, 0, 1]);
+  });
+
+  it('refuses the zero vector and garbage, keeping the default', () => {
+    for (const raw of ['0,0,0', '1,2', 'x,y,z', '1e999,0,0']) {
+      const { values, notices } = axis.parse(`a=${raw}`);
+      expect(values.a).toEqual([0, 0, 1]);
+      expect(notices.map((n) => n.kind)).toEqual(['invalid']);
+    }
+    expect(() => direction({ default: [0, 0, 0] })).toThrow(RangeError);
+  });
+
+  it('writes a direction that reads back the same', () => {
+    const written = axis.serialize({ a: [0.6, 0, 0.8] });
+    expect(written).toBe('a=0.6,0,0.8');
+    expect(axis.parse(written).values.a).toEqual([0.6, 0, 0.8]);
   });
 });
 

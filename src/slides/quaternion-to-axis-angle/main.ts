@@ -1,0 +1,373 @@
+/**
+ * Slide 26, "Quatérnio para eixo-ângulo": the axis and angle back from q, by the lecture's formula
+ * θ = 2 acos q0, a = v / sin(θ/2), and by the robust one, θ = 2 atan2(|v|, q0), a = v / |v| (erratum
+ * 5). The reader sets the angle down to 10⁻¹² rad, in double or single precision, and sees where
+ * acos loses its digits (cos θ/2 is within rounding of 1) and where its axis becomes 0/0, while
+ * atan2 keeps full precision. A plot shows the relative error of both over twelve decades of θ.
+ */
+import 'katex/dist/katex.min.css';
+import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { createAirplane, createArrow, createAxisLines } from '../../gl/geometry';
+import { MeshRenderer } from '../../gl/renderer';
+import { greatCircleRotation } from '../../math';
+import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/dom';
+import { formatAngle, formatNumber, formatQuaternion, formatTuple } from '../../ui/format';
+import { heading, legend, paragraph } from '../../ui/localized';
+import { mountSlide } from '../../ui/shell';
+import { axisLabels, createStage } from '../../ui/stage';
+import { t, type Bilingual } from '../../ui/strings';
+import { choice, defineState, direction, number } from '../../ui/url-state';
+import { AngleSlider } from '../../ui/widgets/angle-slider';
+import { Choice } from '../../ui/widgets/controls';
+import { createPlot, type Plot } from '../../ui/widgets/plot';
+import { ProgressSlider } from '../../ui/widgets/progress-slider';
+import {
+  axisAngleByAcos,
+  axisAngleByAtan2,
+  quatFromAxisAngleIn,
+  relativeError,
+  type Precision,
+  type Recovered,
+} from './recover';
+
+const SMALLEST = 1e-12;
+const LARGEST = 2 * Math.PI;
+const LOG_MIN = Math.log10(SMALLEST);
+const LOG_MAX = Math.log10(LARGEST);
+const ARROW = 2.1;
+
+const STATE = defineState({
+  axis: direction({ default: [0.48, 0.6, 0.64] }),
+  theta: number({ default: 1e-4, min: SMALLEST, max: LARGEST }),
+  precision: choice(['float64', 'float32'] as const, 'float64'),
+});
+
+const METHOD_NAMES = {
+  acos: { pt: 'aula: 2 acos q₀', en: 'lecture: 2 acos q₀' },
+  atan2: { pt: 'robusta: 2 atan2(|v|, q₀)', en: 'robust: 2 atan2(|v|, q₀)' },
+} satisfies Record<string, Bilingual>;
+
+/** "1,0·10⁻⁸" for small numbers, plain decimals otherwise. */
+function scientific(value: number): string {
+  if (value === 0) return '0';
+  if (value >= 1e-3 && value < 1e4) return formatNumber(value, 4);
+  const [mantissa, exponent] = value.toExponential(2).split('e');
+  const superscript = String(Number(exponent))
+    .replace('-', '⁻')
+    .replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)] as string);
+  return `${formatNumber(Number(mantissa), 2)}·10${superscript}`;
+}
+
+mountSlide((context) => {
+  const url = bindUrlState(STATE, context);
+  const values = url.values;
+  let q = quatFromAxisAngleIn(values.axis, values.theta, values.precision);
+  let byAcos: Recovered = axisAngleByAcos(q, values.precision);
+  let byAtan2: Recovered = axisAngleByAtan2(q, values.precision);
+
+  let renderer: MeshRenderer | undefined;
+  let airplane: GpuMesh | undefined;
+  let worldAxes: GpuMesh | undefined;
+  let trueArrow: GpuMesh | undefined;
+  let acosArrow: GpuMesh | undefined;
+  const turn = new Float64Array(4);
+  const stage = createStage(
+    context.stage,
+    {
+      pt: 'O avião girado por q; a seta escura é o eixo verdadeiro, a vermelha o eixo recuperado pela fórmula da aula (ausente quando ela dá 0/0).',
+      en: 'The airplane turned by q; the dark arrow is the true axis, the red one the axis recovered by the lecture’s formula (missing when it gives 0/0).',
+    },
+    {
+      setup(gl) {
+        renderer = new MeshRenderer(gl);
+        airplane = createGpuMesh(gl, createAirplane());
+        worldAxes = createGpuMesh(gl, createAxisLines(2));
+        const shape = { shaftRadius: 0.025, headRadius: 0.08, headLength: 0.25 };
+        trueArrow = createGpuMesh(gl, createArrow(ARROW, [0.15, 0.17, 0.2], shape));
+        acosArrow = createGpuMesh(
+          gl,
+          createArrow(ARROW * 0.85, [0.85, 0.15, 0.15], { ...shape, shaftRadius: 0.04 }),
+        );
+      },
+      draw(gl, _frame, viewProjection) {
+        gl.clearColor(0.97, 0.965, 0.95, 1);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        if (!renderer || !airplane || !worldAxes || !trueArrow || !acosArrow) return;
+        renderer.begin(viewProjection);
+        renderer.draw(airplane, q, [0, 0, 0], 0.8);
+        renderer.draw(trueArrow, greatCircleRotation(turn, [0, 0, 1], values.axis));
+        if (byAcos.axis)
+          renderer.draw(acosArrow, greatCircleRotation(turn, [0, 0, 1], byAcos.axis));
+        renderer.begin(viewProjection, { ambient: 0.6 });
+        renderer.draw(worldAxes);
+      },
+      teardown() {
+        for (const mesh of [airplane, worldAxes, trueArrow, acosArrow]) mesh?.dispose();
+        renderer?.dispose();
+      },
+    },
+    { azimuth: -0.8, elevation: 0.35, distance: 6.5, target: [0, 0, 0] },
+  );
+  stage?.setLabels(axisLabels(2 / 1.12).map((l) => ({ ...l, className: `${l.className} faint` })));
+
+  // ——— Controls ———
+  const angleSlider = new AngleSlider({
+    label: { pt: 'Ângulo θ', en: 'Angle θ' },
+    minRadians: 0,
+    maxRadians: LARGEST,
+    valueRadians: values.theta,
+    onInput: (v) => {
+      values.theta = Math.max(SMALLEST, v);
+      changed(true);
+    },
+  });
+  const decade = new ProgressSlider({
+    label: { pt: 'Ângulos pequenos: log₁₀ θ', en: 'Small angles: log₁₀ θ' },
+    max: LOG_MAX - LOG_MIN,
+    step: 0.01,
+    value: Math.log10(values.theta) - LOG_MIN,
+    describe: (v) => `θ = ${scientific(10 ** (v + LOG_MIN))} rad`,
+    onInput: (v) => {
+      values.theta = Math.min(LARGEST, 10 ** (v + LOG_MIN));
+      changed(false);
+    },
+  });
+  const precision = new Choice<Precision>(
+    { pt: 'Precisão da aritmética', en: 'Arithmetic precision' },
+    [
+      {
+        value: 'float64',
+        label: { pt: 'dupla (float64, JavaScript)', en: 'double (float64, JavaScript)' },
+      },
+      {
+        value: 'float32',
+        label: { pt: 'simples (float32, como na GPU)', en: 'single (float32, as on the GPU)' },
+      },
+    ],
+    values.precision,
+    (p) => {
+      values.precision = p;
+      changed();
+      void refreshPlot();
+    },
+  );
+  const presets = h(
+    'div',
+    { className: 'button-row' },
+    ...[1e-2, 1e-4, 1e-8, Math.PI].map((value) => {
+      const button = h(
+        'button',
+        { type: 'button' },
+        value === Math.PI ? 'θ = π' : `θ = ${scientific(value)}`,
+      );
+      button.addEventListener('click', () => {
+        values.theta = value;
+        changed();
+      });
+      return button;
+    }),
+  );
+
+  // ——— Readouts ———
+  const qLine = h('p', { className: 'readout-line recovered-q' });
+  const q0Line = h('p', { className: 'readout-line' });
+  const table = h('table', { className: 'recovery-table' });
+  const verdict = h('p', { className: 'readout-line recovery-verdict' });
+
+  function changed(fromAngle = false): void {
+    url.save();
+    update(fromAngle);
+  }
+
+  const row = (name: Bilingual, recovered: Recovered, className: string) => {
+    const thetaText =
+      recovered.theta === null ? undefinedText(recovered) : `${scientific(recovered.theta)} rad`;
+    const error = recovered.theta === null ? null : relativeError(recovered.theta, values.theta);
+    const axisText = recovered.axis ? formatTuple(recovered.axis, 4) : undefinedText(recovered);
+    const axisError =
+      recovered.axis === null
+        ? null
+        : Math.acos(
+            Math.min(
+              1,
+              Math.abs(
+                recovered.axis[0] * values.axis[0] +
+                  recovered.axis[1] * values.axis[1] +
+                  recovered.axis[2] * values.axis[2],
+              ),
+            ),
+          );
+    const bad = (error ?? 1) > 1e-3 || axisError === null || axisError > 1e-3;
+    return h(
+      'tr',
+      { className: `${className}${bad ? ' failing' : ''}` },
+      h('th', { scope: 'row' }, t(name)),
+      h('td', {}, thetaText),
+      h('td', {}, error === null ? '—' : scientific(error)),
+      h('td', {}, axisText),
+      h('td', {}, axisError === null ? '—' : formatAngle(axisError)),
+    );
+  };
+  const undefinedText = (recovered: Recovered) =>
+    t(
+      recovered.reason === 'acos-domain'
+        ? { pt: 'indefinido (q₀ > 1)', en: 'undefined (q₀ > 1)' }
+        : { pt: 'indefinido (0/0)', en: 'undefined (0/0)' },
+    );
+
+  function update(fromAngle = false): void {
+    q = quatFromAxisAngleIn(values.axis, values.theta, values.precision);
+    byAcos = axisAngleByAcos(q, values.precision);
+    byAtan2 = axisAngleByAtan2(q, values.precision);
+    if (!fromAngle) angleSlider.set(values.theta);
+    decade.set(Math.log10(values.theta) - LOG_MIN);
+    qLine.textContent = t(
+      { pt: 'q = {q} (para θ = {theta} rad)', en: 'q = {q} (for θ = {theta} rad)' },
+      { q: formatQuaternion(q, 6), theta: scientific(values.theta) },
+    );
+    const gap = 1 - (q[3] as number);
+    q0Line.textContent = t(
+      {
+        pt: '1 − q₀ = {gap}: é o que sobra para o acos, e o arredondamento come esses dígitos.',
+        en: '1 − q₀ = {gap}: all that acos has to work with, and rounding eats those digits.',
+      },
+      { gap: scientific(Math.abs(gap)) + (gap < 0 ? ' (q₀ > 1)' : '') },
+    );
+    table.replaceChildren(
+      h(
+        'thead',
+        {},
+        h(
+          'tr',
+          {},
+          ...[
+            { pt: 'Fórmula', en: 'Formula' },
+            { pt: 'θ recuperado', en: 'θ recovered' },
+            { pt: 'erro relativo', en: 'relative error' },
+            { pt: 'eixo recuperado', en: 'axis recovered' },
+            { pt: 'erro do eixo', en: 'axis error' },
+          ].map((label) => h('th', { scope: 'col' }, t(label))),
+        ),
+      ),
+      h(
+        'tbody',
+        {},
+        row(METHOD_NAMES.acos, byAcos, 'by-acos'),
+        row(METHOD_NAMES.atan2, byAtan2, 'by-atan2'),
+      ),
+    );
+    const acosError = byAcos.theta === null ? Infinity : relativeError(byAcos.theta, values.theta);
+    const atanError =
+      byAtan2.theta === null ? Infinity : relativeError(byAtan2.theta, values.theta);
+    verdict.textContent =
+      byAcos.axis === null
+        ? t({
+            pt: 'A fórmula da aula não dá eixo nenhum aqui; atan2 recupera o ângulo e o eixo.',
+            en: 'The lecture’s formula gives no axis at all here; atan2 recovers both angle and axis.',
+          })
+        : acosError > 100 * Math.max(atanError, 1e-16)
+          ? t(
+              {
+                pt: 'acos perde precisão: erro {ratio} vezes maior que o de atan2.',
+                en: 'acos is losing precision: an error {ratio} times larger than atan2’s.',
+              },
+              { ratio: scientific(acosError / Math.max(atanError, Number.EPSILON)) },
+            )
+          : t({
+              pt: 'Com este ângulo as duas fórmulas concordam.',
+              en: 'At this angle both formulas agree.',
+            });
+    stage?.requestRender();
+    context.announce(verdict.textContent);
+  }
+
+  // ——— The plot: both formulas' error over θ from 10⁻¹² to 2π ———
+  let plot: Plot | undefined;
+  let disposed = false;
+  const plotHost = h('div', { className: 'plot-host' });
+  async function refreshPlot(): Promise<void> {
+    if (!plot) {
+      const created = await createPlot({
+        title: {
+          pt: 'Erro relativo de θ (log₁₀) contra log₁₀ θ, nas duas fórmulas',
+          en: 'Relative error of θ (log₁₀) against log₁₀ θ, for both formulas',
+        },
+        x: { pt: 'log₁₀ θ (rad)', en: 'log₁₀ θ (rad)' },
+        y: { pt: 'log₁₀ erro relativo', en: 'log₁₀ relative error' },
+        series: [
+          { label: METHOD_NAMES.acos, color: '#c0392b' },
+          { label: METHOD_NAMES.atan2, color: '#1f5fbf' },
+        ],
+        height: 200,
+      });
+      if (disposed) {
+        created.dispose();
+        return;
+      }
+      plot = created;
+      plotHost.append(plot.element);
+    }
+    const xs: number[] = [];
+    const acos: number[] = [];
+    const atan: number[] = [];
+    // The floor: an exact answer is drawn at 10⁻¹⁷, below double precision's rounding.
+    const floor = (error: number) => Math.log10(Math.max(error, 1e-17));
+    for (let k = 0; k <= 240; k++) {
+      const log = LOG_MIN + ((LOG_MAX - 0.01 - LOG_MIN) * k) / 240;
+      const theta = 10 ** log;
+      const sample = quatFromAxisAngleIn(values.axis, theta, values.precision);
+      const a = axisAngleByAcos(sample, values.precision);
+      const b = axisAngleByAtan2(sample, values.precision);
+      xs.push(log);
+      acos.push(a.theta === null ? 0 : floor(relativeError(a.theta, theta)));
+      atan.push(b.theta === null ? 0 : floor(relativeError(b.theta, theta)));
+    }
+    plot.setData(xs, [acos, atan]);
+  }
+
+  context.controls.append(
+    h(
+      'fieldset',
+      {},
+      legend({ pt: 'A rotação', en: 'The rotation' }),
+      angleSlider.element,
+      decade.element,
+      presets,
+      precision.element,
+    ),
+  );
+  context.readouts.append(
+    heading({ pt: 'De volta ao eixo e ao ângulo', en: 'Back to axis and angle' }),
+    qLine,
+    q0Line,
+    verdict,
+  );
+  context.wide.append(
+    h(
+      'figure',
+      { className: 'formula-panel' },
+      heading({ pt: 'As duas fórmulas lado a lado', en: 'The two formulas side by side' }),
+      h('div', { className: 'table-scroll' }, table),
+      paragraph(
+        {
+          pt: 'O erro do eixo é o ângulo entre o eixo recuperado e o verdadeiro.',
+          en: 'The axis error is the angle between the recovered axis and the true one.',
+        },
+        'readout-caption',
+      ),
+      plotHost,
+    ),
+  );
+  update();
+  void refreshPlot();
+
+  return {
+    dispose() {
+      disposed = true;
+      stage?.dispose();
+      plot?.dispose();
+      for (const widget of [angleSlider, decade, precision]) widget.dispose();
+    },
+  };
+});

@@ -1,0 +1,116 @@
+/**
+ * Slides 24–26: rotating a point with the sandwich, the quaternion's matrix (checked another way,
+ * and transposed as in the lecture), and the axis–angle recovery that acos gets wrong near 0.
+ */
+import { expect, test } from '@playwright/test';
+import { mat3FromQuat, normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../src/math';
+import { watchConsole } from './console';
+
+const deg = (d: number) => (d * Math.PI) / 180;
+const fixed = (x: number, digits: number) => {
+  const text = x.toFixed(digits);
+  return /^-0\.0+$/.test(text) ? text.slice(1) : text.replace('-', '−');
+};
+
+test.describe('rotating-points', () => {
+  test('r p is not a point, (r p) r⁻¹ is the rotated point, and the swapped order turns back', async ({
+    page,
+  }) => {
+    const problems = watchConsole(page);
+    await page.goto('./slides/rotating-points/?lang=en&axis=0,0,1&angle=90&v=1,0,1');
+    const q = quatFromAxisAngle(new Float64Array(4), [0, 0, 1], deg(90));
+    const moved = rotateVec3(new Float64Array(3), q, [1, 0, 1]);
+    await expect(page.locator('.moved-point')).toHaveText(
+      `v′ = (${Array.from(moved, (x) => fixed(x, 3)).join(', ')})`,
+    );
+    await expect(page.locator('.row-result td').last()).toHaveText(
+      'scalar part 0: a point again, v′',
+    );
+    // A point off the axis: the middle product has a non-zero scalar part.
+    await page.goto('./slides/rotating-points/?lang=en&axis=1,0,0&angle=90&v=1,0,1');
+    await expect(page.locator('.row-rp td.nonzero')).toContainText('≠ 0');
+    await page.getByRole('button', { name: 'Swapped order: r⁻¹ p r' }).click();
+    const inverse = quatFromAxisAngle(new Float64Array(4), [1, 0, 0], deg(-90));
+    const back = rotateVec3(new Float64Array(3), inverse, [1, 0, 1]);
+    await expect(page.locator('.moved-point')).toHaveText(
+      `v′ = (${Array.from(back, (x) => fixed(x, 3)).join(', ')})`,
+    );
+    await expect(page).toHaveURL(/wrong=1/);
+    expect(problems).toEqual([]);
+  });
+
+  test('a zero axis is refused at the field', async ({ page }) => {
+    await page.goto('./slides/rotating-points/?lang=en');
+    const fields = page.locator('.axis-fields input');
+    for (let i = 0; i < 3; i++) await fields.nth(i).fill('0');
+    await fields.nth(2).press('Enter');
+    await expect(page.locator('.axis-fields .field-error')).toHaveText(
+      'The axis cannot be the zero vector.',
+    );
+    await expect(page.locator('body')).not.toContainText('NaN');
+  });
+});
+
+test.describe('quaternion-to-matrix', () => {
+  test('the formula matches the sandwich for a unit q, and breaks for a non-unit one', async ({
+    page,
+  }) => {
+    const problems = watchConsole(page);
+    await page.goto('./slides/quaternion-to-matrix/?lang=en&q0=0.5&q1=0.5&q2=0.5&q3=0.5');
+    await expect(page.locator('.formula-agreement')).toHaveText(/^Both constructions agree/);
+    const m = mat3FromQuat(new Float64Array(9), [0.5, 0.5, 0.5, 0.5]);
+    const rows = [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => fixed(m[3 * c + r] as number, 3)));
+    const numeric = page.locator('.formula-strip .matrix-brackets.numeric').first();
+    await expect(numeric.locator('.value')).toHaveText(rows);
+    // −q: the same matrix.
+    await page.getByRole('button', { name: 'Replace q by −q' }).click();
+    await expect(page).toHaveURL(/q0=-0\.5/);
+    await expect(numeric.locator('.value')).toHaveText(rows);
+    // The lecture's form is the transpose.
+    await page.getByRole('button', { name: /lecture’s form/ }).click();
+    const transposed = [0, 1, 2].flatMap((r) =>
+      [0, 1, 2].map((c) => fixed(m[3 * r + c] as number, 3)),
+    );
+    await expect(numeric.locator('.value')).toHaveText(transposed);
+    await page.getByRole('button', { name: /lecture’s form/ }).click();
+    // A non-unit q: no longer a rotation, and the two constructions part ways.
+    const q0 = page.locator('.quaternion-fields input').first();
+    await q0.fill('2');
+    await q0.press('Enter');
+    await expect(page.locator('.matrix-readout .verdict')).toHaveText('✗ is not a rotation');
+    await expect(page.locator('.formula-agreement')).toHaveText(/^The two constructions disagree/);
+    await page.getByRole('button', { name: 'Normalize q' }).click();
+    await expect(page.locator('.matrix-readout .verdict')).toHaveText('✓ is a rotation');
+    const unit = normalizeQuat(new Float64Array(4), [-0.5, -0.5, -0.5, 2]);
+    await expect(q0).toHaveValue(fixed(unit[3] as number, 4));
+    expect(problems).toEqual([]);
+  });
+});
+
+test.describe('quaternion-to-axis-angle', () => {
+  test('acos gives 0/0 at θ = 10⁻⁹ while atan2 recovers angle and axis', async ({ page }) => {
+    const problems = watchConsole(page);
+    await page.goto('./slides/quaternion-to-axis-angle/?lang=en&theta=1e-9');
+    await expect(page.locator('.by-acos td').nth(2)).toHaveText('undefined (0/0)');
+    await expect(page.locator('.by-atan2 td').first()).toHaveText('1.00·10⁻⁹ rad');
+    await expect(page.locator('.by-atan2 td').nth(2)).toHaveText('(0.4800, 0.6000, 0.6400)');
+    await expect(page.locator('.recovery-verdict')).toHaveText(/gives no axis at all/);
+    await expect(page.locator('.plot canvas').first()).toBeVisible();
+    await expect(page.locator('body')).not.toContainText(/NaN|Infinity/);
+    expect(problems).toEqual([]);
+  });
+
+  test('in single precision acos is percent-level wrong at 10⁻³, and both agree at π', async ({
+    page,
+  }) => {
+    await page.goto('./slides/quaternion-to-axis-angle/?lang=en&theta=0.001&precision=float32');
+    // The acos row is flagged (relative error above 10⁻³), the atan2 row is not.
+    await expect(page.locator('.by-acos')).toHaveClass(/failing/);
+    await expect(page.locator('.by-atan2')).not.toHaveClass(/failing/);
+    await page.getByRole('button', { name: 'θ = π' }).click();
+    await expect(page.locator('.recovery-verdict')).toHaveText(
+      'At this angle both formulas agree.',
+    );
+    await expect(page).toHaveURL(/theta=3\.14159/);
+  });
+});
