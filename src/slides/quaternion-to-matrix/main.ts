@@ -299,10 +299,7 @@ mountSlide((context) => {
 
     checks.set(formula);
     const length = quatLength(q);
-    lengthLine.textContent = t(
-      { pt: '|q| = {length}', en: '|q| = {length}' },
-      { length: formatNumber(length, 6) },
-    );
+    lengthLine.textContent = `|q| = ${formatNumber(length, 6)}`;
     const unit = Math.abs(length - 1) < 1e-6;
     lengthLine.classList.toggle('bad', !unit);
     unitWarning.hidden = unit;

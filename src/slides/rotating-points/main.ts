@@ -438,10 +438,7 @@ mountSlide((context) => {
     mistake.hidden = !values.wrong;
     mistake.textContent = t(MISTAKE);
 
-    movedLine.textContent = t(
-      { pt: 'v′ = {value}', en: 'v′ = {value}' },
-      { value: formatTuple(moved, 3) },
-    );
+    movedLine.textContent = `v′ = ${formatTuple(moved, 3)}`;
     const before = Math.hypot(...values.v);
     const after = Math.hypot(moved[0] as number, moved[1] as number, moved[2] as number);
     lengthLine.textContent = t(
