@@ -293,7 +293,7 @@ mountSlide((context) => {
           pt: 'Erro relativo de θ (log₁₀) contra log₁₀ θ, nas duas fórmulas',
           en: 'Relative error of θ (log₁₀) against log₁₀ θ, for both formulas',
         },
-        x: { pt: 'log₁₀ θ (rad)', en: 'log₁₀ θ (rad)' },
+        x: { pt: 'log₁₀ de θ (rad)', en: 'log₁₀ of θ (rad)' },
         y: { pt: 'log₁₀ erro relativo', en: 'log₁₀ relative error' },
         series: [
           { label: METHOD_NAMES.acos, color: '#c0392b' },
