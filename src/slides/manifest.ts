@@ -94,6 +94,24 @@ export const slides: readonly Slide[] = [
       en: 'Orthogonal matrices with determinant 1: the columns are the rotated basis. Edit an entry and see what breaks.',
     },
   },
+  {
+    slug: 'euler-interpolation',
+    part: 'matrices-and-euler',
+    title: { pt: 'Ângulos de Euler e interpolação', en: 'Euler angles and interpolation' },
+    summary: {
+      pt: 'Três números, mas interpolá-los um a um dá um caminho diferente para cada sequência, e perto do travamento ele faz uma volta; o slerp vai direto.',
+      en: 'Three numbers, but interpolating them one by one gives a different path for each sequence, and near gimbal lock it takes a detour; slerp goes straight.',
+    },
+  },
+  {
+    slug: 'matrix-representation',
+    part: 'matrices-and-euler',
+    title: { pt: 'Representação matricial', en: 'Matrix representation' },
+    summary: {
+      pt: 'O que a GPU usa, mas em float32 muitas rotações seguidas deixam de ser rotação, e a média de duas matrizes encolhe o modelo.',
+      en: 'What the GPU uses, but in float32 many rotations in a row stop being a rotation, and the average of two matrices shrinks the model.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

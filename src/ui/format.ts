@@ -33,6 +33,27 @@ export function formatNumber(
   return /^-0([.,]0+)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
 }
 
+const SUPERSCRIPT_DIGITS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+
+/** An integer in superscript digits: −5 → "⁻⁵". */
+export function superscript(exponent: number): string {
+  return String(exponent)
+    .replace('-', '⁻')
+    .replace(/\d/g, (d) => SUPERSCRIPT_DIGITS[Number(d)] as string);
+}
+
+/** A number of any size in scientific notation: "3,5·10⁻⁴" (pt-BR) or "3.5·10⁻⁴"; 0 is "0". */
+export function formatScientific(
+  value: number,
+  digits = 1,
+  language: Language = getLanguage(),
+): string {
+  if (!Number.isFinite(value)) return '—';
+  if (value === 0) return '0';
+  const [mantissa, exponent] = value.toExponential(digits).split('e');
+  return `${formatNumber(Number(mantissa), digits, language)}·10${superscript(Number(exponent))}`;
+}
+
 export function radiansToUnits(radians: number, units: AngleUnits = getUnits()): number {
   return units === 'deg' ? (radians * 180) / Math.PI : radians;
 }

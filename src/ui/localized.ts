@@ -18,3 +18,13 @@ function localized<K extends keyof HTMLElementTagNameMap>(
 export const legend = (text: Bilingual) => localized('legend', text);
 export const heading = (text: Bilingual) => localized('h2', text, 'readout-heading');
 export const paragraph = (text: Bilingual, className?: string) => localized('p', text, className);
+
+/** A button with a translated label that runs `action` when pressed. */
+export function actionButton(label: Bilingual, action: () => void): HTMLButtonElement {
+  const button = h('button', { type: 'button' });
+  button.addEventListener('click', action);
+  const render = () => (button.textContent = t(label));
+  render();
+  onPreferencesChange(render);
+  return button;
+}

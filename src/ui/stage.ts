@@ -32,6 +32,8 @@ export interface StageLabel {
   readonly className: string;
   /** World position, read at every frame. */
   readonly at: () => ReadonlyVec3;
+  /** A CSS colour for the text, when a class per label would be too many (paths of a plot). */
+  readonly color?: string;
 }
 
 export interface Stage {
@@ -169,10 +171,11 @@ export function createStage(
   const stage: Stage = {
     canvas,
     setLabels(next) {
-      labels = next.map((label) => ({
-        label,
-        element: h('span', { className: `stage-label ${label.className}` }, label.text),
-      }));
+      labels = next.map((label) => {
+        const element = h('span', { className: `stage-label ${label.className}` }, label.text);
+        if (label.color) element.style.color = label.color;
+        return { label, element };
+      });
       overlay.replaceChildren(...labels.map((l) => l.element));
       loop.requestRender();
     },

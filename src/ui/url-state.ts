@@ -50,7 +50,7 @@ export type Decoded<T> =
   | { readonly ok: false; readonly message: Bilingual };
 
 export type FieldType =
-  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3';
+  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'subset' | 'quaternion' | 'vector3';
 
 export interface Field<T> {
   readonly type: FieldType;
@@ -354,6 +354,21 @@ export function boolean(options: { default: boolean }): Field<boolean> {
   };
 }
 
+/** " Case matters (did you mean …?)" when typed values match allowed ones but for case. */
+function caseHint(
+  values: readonly string[],
+  typed: readonly string[],
+  joiner: Bilingual,
+): Bilingual | undefined {
+  const folded = typed.flatMap((u) => values.filter((v) => v.toLowerCase() === u.toLowerCase()));
+  return folded.length > 0
+    ? {
+        pt: ` Maiúsculas e minúsculas contam (talvez ${folded.join(joiner.pt)}?).`,
+        en: ` Case matters (did you mean ${folded.join(joiner.en)}?).`,
+      }
+    : undefined;
+}
+
 /** One of a fixed list of strings, matched exactly (case matters: Euler 'XYZ' is not 'xyz'). */
 export function choice<const V extends readonly string[]>(
   values: V,
@@ -370,18 +385,53 @@ export function choice<const V extends readonly string[]>(
     decode(raw, key) {
       const text = raw.trim();
       if (isAllowed(text)) return { ok: true, value: text };
-      const folded = values.filter((v) => v.toLowerCase() === text.toLowerCase());
-      const hint =
-        folded.length > 0
-          ? {
-              pt: ` Maiúsculas e minúsculas contam (talvez ${folded.join(' ou ')}?).`,
-              en: ` Case matters (did you mean ${folded.join(' or ')}?).`,
-            }
-          : undefined;
+      const hint = caseHint(values, [text], { pt: ' ou ', en: ' or ' });
       return invalid(raw, key, expected, defaultValue, hint);
     },
     encode(value) {
       return isAllowed(value) ? value : defaultValue;
+    },
+  };
+}
+
+/**
+ * Some of a fixed list of strings (which paths are shown, say): comma-separated in the URL, each
+ * matched exactly, written in the list's order without repeats; an empty value is the empty set.
+ * An unknown item makes the whole value invalid (the default is used), so a typo is never dropped
+ * silently.
+ */
+export function subset<const V extends readonly string[]>(
+  values: V,
+  defaultValue: readonly V[number][],
+): Field<readonly V[number][]> {
+  const allowed = new Set<string>(values);
+  const isAllowed = (x: unknown): x is V[number] => typeof x === 'string' && allowed.has(x);
+  const valid = (x: unknown): x is readonly V[number][] => Array.isArray(x) && x.every(isAllowed);
+  checkDefault(valid(defaultValue), 'subset', defaultValue);
+  const inOrder = (items: readonly V[number][]): readonly V[number][] =>
+    values.filter((v) => items.includes(v));
+  const fallback = inOrder(defaultValue);
+  const format = (items: readonly V[number][]) => inOrder(items).join(',');
+  const expected = {
+    pt: `valores separados por vírgulas dentre: ${values.join(', ')}`,
+    en: `comma-separated values among: ${values.join(', ')}`,
+  };
+  return {
+    type: 'subset',
+    default: fallback,
+    decode(raw, key) {
+      const text = raw.trim();
+      if (text === '') return { ok: true, value: [] };
+      const items = text.split(',').map((item) => item.trim());
+      const unknown = items.filter((item) => !isAllowed(item));
+      if (unknown.length > 0) {
+        const hint = caseHint(values, unknown, { pt: ', ', en: ', ' });
+        return invalid(raw, key, expected, format(fallback) || '∅', hint);
+      }
+      return { ok: true, value: inOrder(items as V[number][]) };
+    },
+    encode(value) {
+      return format(valid(value) ? value : fallback);
     },
   };
 }

@@ -8,8 +8,8 @@
  */
 import type uPlot from 'uplot';
 import { h } from '../dom';
-import { formatNumber } from '../format';
-import { onPreferencesChange } from '../preferences';
+import { formatNumber, formatScientific, superscript } from '../format';
+import { getLanguage, onPreferencesChange } from '../preferences';
 import { t, type Bilingual } from '../strings';
 
 export interface PlotSeries {
@@ -26,6 +26,11 @@ export interface PlotOptions {
   readonly height?: number;
   /** Vertical lines at these x values (e.g. the key times of a spline). */
   readonly marks?: readonly number[];
+  /**
+   * A logarithmic y axis (for errors spanning many orders of magnitude), labelled 10⁻⁶, 10⁻⁵, …;
+   * y values must be positive.
+   */
+  readonly yLog?: boolean;
 }
 
 export interface Plot {
@@ -56,8 +61,12 @@ export async function createPlot(options: PlotOptions): Promise<Plot> {
         height: options.height ?? 180,
         legend: { show: true },
         cursor: { drag: { x: false, y: false } },
-        scales: { x: { time: false } },
-        axes: [{ label: t(options.x) }, { label: t(options.y) }],
+        scales: { x: { time: false }, ...(options.yLog ? { y: { distr: 3, log: 10 } } : {}) },
+        // Ticks in the reader's notation (pt-BR writes 10.000 and 0,5, not 10,000 and 0.5).
+        axes: [
+          { label: t(options.x), values: linearTicks },
+          { label: t(options.y), values: options.yLog ? powersOfTen : linearTicks },
+        ],
         series: [
           { label: t(options.x) },
           ...options.series.map((s) => ({ label: t(s.label), stroke: s.color, width: 2 })),
@@ -86,6 +95,7 @@ export async function createPlot(options: PlotOptions): Promise<Plot> {
     );
   let chart = build();
 
+  const number = (v: number) => (options.yLog ? formatScientific(v) : formatNumber(v, 2));
   const describe = () => {
     caption.textContent = t(options.title);
     host.setAttribute('aria-label', t(options.title));
@@ -98,8 +108,8 @@ export async function createPlot(options: PlotOptions): Promise<Plot> {
         { pt: '{name}: de {min} a {max}', en: '{name}: from {min} to {max}' },
         {
           name: t(s.label),
-          min: formatNumber(Math.min(...finite), 2),
-          max: formatNumber(Math.max(...finite), 2),
+          min: number(Math.min(...finite)),
+          max: number(Math.max(...finite)),
         },
       );
     });
@@ -135,4 +145,40 @@ export async function createPlot(options: PlotOptions): Promise<Plot> {
       figure.remove();
     },
   };
+}
+
+/** Tick labels of a linear axis with as many decimals as the tick spacing needs, grouped. */
+function linearTicks(
+  _u: uPlot,
+  splits: number[],
+  _axis: number,
+  _space: number,
+  increment: number,
+): string[] {
+  let decimals = 0;
+  while (
+    decimals < 6 &&
+    Math.abs(increment * 10 ** decimals - Math.round(increment * 10 ** decimals)) > 1e-6
+  )
+    decimals++;
+  const format = new Intl.NumberFormat(getLanguage() === 'en' ? 'en-US' : 'pt-BR', {
+    minimumFractionDigits: decimals,
+    maximumFractionDigits: decimals,
+  });
+  return splits.map((v) => (v == null ? '' : format.format(v).replace('-', '−')));
+}
+
+/** A log axis's labels: "10⁻⁵" at powers of ten (every other one when they crowd), else none. */
+function powersOfTen(_u: uPlot, splits: number[]): string[] {
+  const decades = splits.filter((v) => v != null && isPowerOfTen(v)).length;
+  const every = decades > 6 ? 2 : 1;
+  return splits.map((v) => {
+    if (v == null || !isPowerOfTen(v)) return '';
+    const exponent = Math.round(Math.log10(v));
+    return exponent % every === 0 ? `10${superscript(exponent)}` : '';
+  });
+}
+
+function isPowerOfTen(value: number): boolean {
+  return Math.abs(value / 10 ** Math.round(Math.log10(value)) - 1) < 1e-9;
 }

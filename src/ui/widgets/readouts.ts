@@ -5,7 +5,7 @@
 import type { ReadonlyMat3, ReadonlyQuat } from 'gl-matrix';
 import { determinant, orthogonalityError } from '../../math';
 import { h } from '../dom';
-import { formatNumber } from '../format';
+import { formatNumber, formatScientific } from '../format';
 import { onPreferencesChange } from '../preferences';
 import { t } from '../strings';
 
@@ -141,12 +141,5 @@ export class MatrixReadout {
 
 /** The size of ‖R Rᵀ − I‖: small errors in scientific notation, larger ones in decimals. */
 function formatError(value: number): string {
-  if (value < 1e-3) {
-    const [mantissa, exponent] = value.toExponential(1).split('e');
-    const superscript = String(Number(exponent))
-      .replace('-', '⁻')
-      .replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)] as string);
-    return `${formatNumber(Number(mantissa), 1)}·10${superscript}`;
-  }
-  return formatNumber(value, 4);
+  return value < 1e-3 ? formatScientific(value) : formatNumber(value, 4);
 }

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   formatAngle,
   formatNumber,
+  formatScientific,
   parseTypedNumber,
   radiansToUnits,
   unitsToRadians,
@@ -29,5 +30,17 @@ describe('numbers as the reader sees them', () => {
     expect(parseTypedNumber('1e-3')).toBe(0.001);
     for (const bad of ['', 'abc', '1,2,3', '--1', '1e999x', '∞'])
       expect(parseTypedNumber(bad)).toBeNaN();
+  });
+});
+
+describe('scientific notation', () => {
+  it('writes small and large numbers with a superscript exponent, in the reader’s notation', () => {
+    expect(formatScientific(3.456e-4, 1, 'pt')).toBe('3,5·10⁻⁴');
+    expect(formatScientific(3.456e-4, 1, 'en')).toBe('3.5·10⁻⁴');
+    expect(formatScientific(-2e12, 0, 'en')).toBe('−2·10¹²');
+    // Rounding that carries into the exponent: 9.96 → 1.0·10¹.
+    expect(formatScientific(9.96, 1, 'en')).toBe('1.0·10¹');
+    expect(formatScientific(0, 1, 'en')).toBe('0');
+    expect(formatScientific(Number.NaN, 1, 'en')).toBe('—');
   });
 });

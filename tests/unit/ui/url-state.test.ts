@@ -11,6 +11,7 @@ import {
   number,
   quaternion,
   RESERVED_KEYS,
+  subset,
   vector3,
 } from '../../../src/ui/url-state';
 import type { Notice, Values } from '../../../src/ui/url-state';
@@ -499,5 +500,35 @@ describe('mergeSearch and writeUrl', () => {
     win.location.href = `https://example.org${calls[0]!}`;
     writeUrl(state, { seq: 'XYZ' }, win);
     expect(calls).toHaveLength(1);
+  });
+});
+
+describe('subset', () => {
+  const shown = defineState({ seqs: subset(['XYZ', 'ZYX', 'ZXZ'] as const, ['ZYX']) });
+
+  it('reads comma-separated items in the list’s order, without repeats', () => {
+    expect(shown.parse('seqs=ZXZ,XYZ,ZXZ').values.seqs).toEqual(['XYZ', 'ZXZ']);
+    expect(shown.parse('seqs= XYZ , ZYX ').values.seqs).toEqual(['XYZ', 'ZYX']);
+    expect(shown.parse('').values.seqs).toEqual(['ZYX']);
+    // Empty is the empty set, not the default.
+    expect(shown.parse('seqs=').values.seqs).toEqual([]);
+    expect(shown.parse('seqs=').notices).toEqual([]);
+  });
+
+  it('refuses the whole value when one item is unknown, and hints at case', () => {
+    const { values, notices } = shown.parse('seqs=XYZ,zyx');
+    expect(values.seqs).toEqual(['ZYX']);
+    expect(kinds(notices)).toEqual(['seqs:invalid']);
+    expect(notices[0]?.message.en).toContain('did you mean ZYX');
+    expect(kinds(shown.parse('seqs=QQQ').notices)).toEqual(['seqs:invalid']);
+  });
+
+  it('writes canonical values and nothing for the default', () => {
+    expect(shown.serialize({ seqs: ['ZXZ', 'XYZ'] })).toBe('seqs=XYZ,ZXZ');
+    expect(shown.serialize({ seqs: ['ZYX'] })).toBe('');
+    expect(shown.serialize({ seqs: [] })).toBe('seqs=');
+    const round = shown.serialize({ seqs: ['XYZ', 'ZYX', 'ZXZ'] });
+    expect(shown.parse(round).values.seqs).toEqual(['XYZ', 'ZYX', 'ZXZ']);
+    expect(() => subset(['a'] as const, ['b' as 'a'])).toThrow(RangeError);
   });
 });
