@@ -2,11 +2,5 @@
 export * from './mesh';
 export { createCube } from './cube';
 export { createAirplane } from './airplane';
-export {
-  createArrow,
-  createAxes,
-  createAxisLines,
-  createGreatCircle,
-  createSphere,
-  createTorus,
-} from './shapes';
+export * from './shapes';
+export * from './trace';
