@@ -94,6 +94,24 @@ export const slides: readonly Slide[] = [
       en: 'Orthogonal matrices with determinant 1: the columns are the rotated basis. Edit an entry and see what breaks.',
     },
   },
+  {
+    slug: 'yaw-pitch-roll',
+    part: 'matrices-and-euler',
+    title: { pt: 'Guinada, arfagem e rolagem', en: 'Yaw, pitch and roll' },
+    summary: {
+      pt: 'Os três eixos do avião e o cardã: três anéis encaixados que realizam uma sequência de ângulos de Euler. Arraste cada anel.',
+      en: 'The airplane’s three axes and the gimbal: three nested rings that carry out an Euler-angle sequence. Drag each ring.',
+    },
+  },
+  {
+    slug: 'gimbal-lock',
+    part: 'matrices-and-euler',
+    title: { pt: 'Travamento do cardã (gimbal lock)', en: 'Gimbal lock' },
+    summary: {
+      pt: 'Quando dois eixos do cardã se alinham, um grau de liberdade some por um tempo: α e γ passam a fazer o mesmo giro.',
+      en: 'When two of the gimbal’s axes line up, a degree of freedom is lost for a while: α and γ then make the same turn.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

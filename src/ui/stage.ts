@@ -44,6 +44,11 @@ export interface Stage {
   framesDrawn(): number;
   /** Called after the reader drags the camera. */
   onCameraChange: (() => void) | null;
+  /**
+   * Asked first on each primary pointer press on the canvas: returning true keeps the press for the
+   * scene (to drag something of its own), and the camera does not orbit. Null: always orbit.
+   */
+  claimPointer: ((event: PointerEvent) => boolean) | null;
   dispose(): void;
 }
 
@@ -67,11 +72,17 @@ export function axisLabels(length: number, origin: ReadonlyVec3 = [0, 0, 0]): St
   }));
 }
 
+export interface StageOptions {
+  /** The hint under the canvas, when dragging does more than orbit the camera. */
+  readonly hint?: Bilingual;
+}
+
 export function createStage(
   host: HTMLElement,
   label: Bilingual,
   scene: StageScene,
   camera: OrbitCamera,
+  options: StageOptions = {},
 ): Stage | null {
   const canvas = h('canvas', { className: 'stage-canvas', role: 'img' });
   const overlay = h('div', { className: 'stage-labels', 'aria-hidden': 'true' });
@@ -81,7 +92,7 @@ export function createStage(
   let labels: { label: StageLabel; element: HTMLElement }[] = [];
   const renderLabels = () => {
     canvas.setAttribute('aria-label', t(label));
-    hint.textContent = t('dragHint');
+    hint.textContent = t(options.hint ?? 'dragHint');
   };
   renderLabels();
   const unsubscribe = onPreferencesChange(renderLabels);
@@ -116,6 +127,7 @@ export function createStage(
   let drag: { x: number; y: number; azimuth: number; elevation: number; id: number } | null = null;
   const onDown = (event: PointerEvent) => {
     if (event.button !== 0) return;
+    if (stage.claimPointer?.(event)) return;
     canvas.setPointerCapture(event.pointerId);
     drag = {
       x: event.clientX,
@@ -180,6 +192,7 @@ export function createStage(
     requestRender: () => loop.requestRender(),
     framesDrawn: () => loop.framesDrawn,
     onCameraChange: null,
+    claimPointer: null,
     dispose() {
       canvas.removeEventListener('pointerdown', onDown);
       canvas.removeEventListener('pointermove', onMove);

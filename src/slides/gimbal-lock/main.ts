@@ -1,0 +1,272 @@
+/**
+ * Slide 10, "Gimbal lock": when the inner ring's axis lines up with the outer ring's, the two turn
+ * the model about the same line and one degree of freedom is lost (for as long as the middle angle
+ * stays there). The rig with its distance-to-lock meter, the slide's two cases as presets (Z-X-Z at
+ * β = 0, X-Y-Z at β = π/2) with their matrices live beside the symbolic forms, and a check that at
+ * the lock turning α or γ by the same amount ends in the same orientation.
+ */
+import 'katex/dist/katex.min.css';
+import type { mat3 } from 'gl-matrix';
+import { mat3FromQuat, quatFromEuler, rotationAngleBetween, wrapAngle } from '../../math';
+import type { AxisOrder } from '../../math';
+import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/dom';
+import { formatAngle, formatNumber } from '../../ui/format';
+import { GimbalDemo, gimbalFields } from '../../ui/gimbal-demo';
+import { heading } from '../../ui/localized';
+import { getUnits, onPreferencesChange } from '../../ui/preferences';
+import { mountSlide } from '../../ui/shell';
+import { t, type Bilingual } from '../../ui/strings';
+import { choice, defineState } from '../../ui/url-state';
+import { MatrixReadout } from '../../ui/widgets/readouts';
+
+const deg = (d: number) => (d * Math.PI) / 180;
+
+type PresetId = 'zxz' | 'xyz';
+
+/** The slide's two cases: the sequence, the lock's β, and R there as a function of s = α + γ. */
+const PRESETS: Readonly<
+  Record<
+    PresetId,
+    {
+      order: AxisOrder;
+      beta: number;
+      /** The button's text, with {lock} for the lock's β in the reader's units. */
+      button: Bilingual;
+      /** R at the lock, symbolically, with {lock} as above. */
+      formula: string;
+      /** R at the lock, column-major, from s = α + γ. */
+      locked: (out: mat3, s: number) => mat3;
+    }
+  >
+> = {
+  zxz: {
+    order: 'ZXZ',
+    beta: 0,
+    button: { pt: 'Z-X-Z com β = 0', en: 'Z-X-Z at β = 0' },
+    formula: 'Rz(α) Rx(0) Rz(γ) = Rz(α + γ)',
+    locked: (out, s) =>
+      setRows(out, [Math.cos(s), -Math.sin(s), 0, Math.sin(s), Math.cos(s), 0, 0, 0, 1]),
+  },
+  xyz: {
+    order: 'XYZ',
+    beta: Math.PI / 2,
+    button: { pt: 'X-Y-Z com β = {lock}', en: 'X-Y-Z at β = {lock}' },
+    formula: 'Rx(α) Ry({lock}) Rz(γ)',
+    locked: (out, s) =>
+      setRows(out, [0, 0, 1, Math.sin(s), Math.cos(s), 0, -Math.cos(s), Math.sin(s), 0]),
+  },
+};
+
+/** π/2 as the reader would write it: 90° or π/2. */
+const quarterTurn = () => (getUnits() === 'deg' ? '90°' : 'π/2');
+
+/** Writes a matrix given in reading order (rows) into column-major `out`. */
+function setRows(out: mat3, rows: readonly number[]): mat3 {
+  for (let r = 0; r < 3; r++)
+    for (let c = 0; c < 3; c++) out[3 * c + r] = rows[3 * r + c] as number;
+  return out;
+}
+
+/** A 3×3 matrix's entries alone (the rotation checks are the live matrix's), in the same look. */
+class MatrixGrid {
+  readonly element: HTMLElement;
+  private readonly cells: HTMLElement[] = [];
+
+  constructor() {
+    const grid = h('div', { className: 'matrix-grid', role: 'table' });
+    for (let r = 0; r < 3; r++) {
+      const row = h('div', { role: 'row', className: 'matrix-row' });
+      for (let c = 0; c < 3; c++) {
+        const cell = h('span', { role: 'cell', className: 'value' });
+        this.cells[3 * c + r] = cell;
+        row.append(cell);
+      }
+      grid.append(row);
+    }
+    this.element = h(
+      'div',
+      { className: 'readout matrix-readout' },
+      h('div', { className: 'matrix-brackets' }, grid),
+    );
+  }
+
+  set(m: ArrayLike<number>): void {
+    this.cells.forEach((cell, i) => (cell.textContent = formatNumber(m[i] as number, 3)));
+  }
+}
+
+const STATE = defineState({
+  ...gimbalFields({ seq: 'XYZ', alpha: deg(30), beta: deg(90), gamma: deg(20) }),
+  preset: choice(['zxz', 'xyz', 'none'] as const, 'xyz'),
+});
+
+/** How far apart the comparison turns α and γ. */
+const NUDGE = deg(20);
+
+mountSlide((context) => {
+  const url = bindUrlState(STATE, context);
+  const values = url.values;
+  const m = new Float64Array(9);
+  const formulaMatrix = new Float64Array(9);
+  const live = new MatrixReadout(3);
+  const formula = new MatrixGrid();
+  const caseLine = h('p', { className: 'readout-line formula-line' });
+  const differenceLine = h('p', { className: 'readout-line lock-check' });
+  const compareLine = h('p', { className: 'readout-line compare-line' });
+  const formulaLabel = h('p', { className: 'matrix-label' });
+  const formulaBox = h('div', { className: 'matrix-box' }, formulaLabel, formula.element);
+  const nudgedA = new Float64Array(4);
+  const nudgedG = new Float64Array(4);
+
+  /** The preset in force: the one chosen, as long as its sequence is the one mounted. */
+  const preset = (): PresetId | null =>
+    values.preset !== 'none' && PRESETS[values.preset].order === values.seq ? values.preset : null;
+
+  const presetButtons = (Object.keys(PRESETS) as PresetId[]).map((id) => {
+    const button = h('button', { type: 'button', className: 'preset' });
+    button.addEventListener('click', () => {
+      values.preset = id;
+      demo.setSequence(PRESETS[id].order);
+      demo.setAngles([values.alpha, PRESETS[id].beta, values.gamma]);
+    });
+    return { id, button };
+  });
+  const renderPresets = () => {
+    for (const { id, button } of presetButtons) {
+      button.textContent = t(PRESETS[id].button, { lock: quarterTurn() });
+      button.setAttribute('aria-pressed', String(preset() === id));
+    }
+  };
+
+  const render = (demo: GimbalDemo) => {
+    renderPresets();
+    mat3FromQuat(m, demo.orientation);
+    live.set(m);
+    const angles = demo.angles();
+    // Turning α or γ by the same amount (γ the other way when only α − γ counts).
+    quatFromEuler(nudgedA, [angles[0] + NUDGE, angles[1], angles[2]], values.seq);
+    quatFromEuler(nudgedG, [angles[0], angles[1], angles[2] + NUDGE], values.seq);
+    const apart = rotationAngleBetween(nudgedA, nudgedG);
+    compareLine.textContent = t(
+      {
+        pt: 'Girar α em +{nudge} ou γ em +{nudge}: as duas orientações ficam a {apart} uma da outra{same}.',
+        en: 'Turning α by +{nudge} or γ by +{nudge}: the two orientations end {apart} apart{same}.',
+      },
+      {
+        nudge: formatAngle(NUDGE),
+        apart: formatAngle(apart),
+        same: apart < 1e-6 ? t({ pt: ' (a mesma orientação)', en: ' (the same orientation)' }) : '',
+      },
+    );
+    compareLine.classList.toggle('locked', apart < 1e-6);
+    const id = preset();
+    formulaBox.hidden = id === null;
+    if (id === null) {
+      caseLine.textContent = t({
+        pt: 'Escolha um dos casos do slide para comparar R com a sua forma travada.',
+        en: 'Pick one of the slide’s cases to compare R with its locked form.',
+      });
+      differenceLine.textContent = '';
+      return;
+    }
+    const chosen = PRESETS[id];
+    const s = wrapAngle(angles[0] + angles[2]);
+    chosen.locked(formulaMatrix, s);
+    formula.set(formulaMatrix);
+    caseLine.textContent = t(
+      {
+        pt: 'Caso do slide: R = {formula}, que depende só de α + γ = {s}.',
+        en: 'The slide’s case: R = {formula}, which depends on α + γ = {s} alone.',
+      },
+      { formula: chosen.formula.replace('{lock}', quarterTurn()), s: formatAngle(s) },
+    );
+    formulaLabel.textContent = t(
+      { pt: 'Forma travada, com α + γ = {s}:', en: 'Locked form, with α + γ = {s}:' },
+      { s: formatAngle(s) },
+    );
+    let difference = 0;
+    for (let i = 0; i < 9; i++)
+      difference += ((m[i] as number) - (formulaMatrix[i] as number)) ** 2;
+    difference = Math.sqrt(difference);
+    const equal = difference < 1e-9;
+    differenceLine.textContent = t(
+      equal
+        ? {
+            pt: '‖R − forma travada‖ = {d}: iguais. Só α + γ importa.',
+            en: '‖R − locked form‖ = {d}: equal. Only α + γ matters.',
+          }
+        : {
+            pt: '‖R − forma travada‖ = {d}: diferentes. Com β = {beta}, fora do travamento, α e γ contam cada um por si.',
+            en: '‖R − locked form‖ = {d}: different. With β = {beta}, away from the lock, α and γ count each on its own.',
+          },
+      { d: formatNumber(difference, 3), beta: formatAngle(angles[1]) },
+    );
+    differenceLine.classList.toggle('locked', equal);
+  };
+
+  const demo = new GimbalDemo(context, values, () => url.save(), {
+    label: {
+      pt: 'Um avião preso a um cardã de três anéis; no travamento, os dois anéis cujos eixos se alinham ficam contornados de amarelo.',
+      en: 'An airplane held by a three-ring gimbal; at the lock, the two rings whose axes line up are outlined in yellow.',
+    },
+    view: { azimuth: deg(-72), elevation: deg(24) },
+    onChange: render,
+    onSequenceChosen: () => {
+      values.preset = 'none';
+      render(demo);
+      url.save();
+    },
+  });
+  const unsubscribe = onPreferencesChange(() => render(demo));
+
+  const presetsGroup = h(
+    'div',
+    { className: 'button-row preset-row', role: 'group', 'aria-labelledby': 'presets-label' },
+    ...presetButtons.map((p) => p.button),
+  );
+  const presetsLabel = h('p', { className: 'presets-label', id: 'presets-label' });
+  const renderPresetsLabel = () =>
+    (presetsLabel.textContent = t({ pt: 'Os casos do slide:', en: 'The slide’s cases:' }));
+  renderPresetsLabel();
+  onPreferencesChange(renderPresetsLabel);
+
+  context.controls.append(
+    presetsLabel,
+    presetsGroup,
+    demo.sequenceControl,
+    demo.ringControls,
+    demo.buttons,
+  );
+  context.readouts.append(
+    demo.lockReadout,
+    h(
+      'section',
+      { className: 'lock-matrices' },
+      heading({ pt: 'A matriz, ao vivo', en: 'The matrix, live' }),
+      caseLine,
+      h(
+        'div',
+        { className: 'matrix-pair' },
+        h(
+          'div',
+          { className: 'matrix-box' },
+          h('p', { className: 'matrix-label' }, 'R ='),
+          live.element,
+        ),
+        formulaBox,
+      ),
+      differenceLine,
+      compareLine,
+    ),
+    demo.orientationReadout,
+  );
+
+  return {
+    dispose() {
+      unsubscribe();
+      demo.dispose();
+      live.dispose();
+    },
+  };
+});

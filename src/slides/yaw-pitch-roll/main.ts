@@ -1,0 +1,50 @@
+/**
+ * Slide 9, "Guinada, arfagem e rolagem": the airplane's three axes and the gimbal that realises an
+ * Euler sequence, three nested rings (red, green, blue = yaw, pitch, roll for the aircraft sequence
+ * ZYX). Every ring turns by dragging it, by its slider or by the slider's keys; any of the 12
+ * intrinsic sequences can be mounted.
+ */
+import 'katex/dist/katex.min.css';
+import { rotateVec3 } from '../../math';
+import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/dom';
+import { formatNumber } from '../../ui/format';
+import { GimbalDemo, gimbalFields } from '../../ui/gimbal-demo';
+import { mountSlide } from '../../ui/shell';
+import { t } from '../../ui/strings';
+import { defineState } from '../../ui/url-state';
+
+const deg = (d: number) => (d * Math.PI) / 180;
+
+const STATE = defineState(
+  gimbalFields({ seq: 'ZYX', alpha: deg(30), beta: deg(-20), gamma: deg(15) }),
+);
+
+mountSlide((context) => {
+  const url = bindUrlState(STATE, context);
+  const nose = h('p', { className: 'readout-line' });
+  const nosePoint = new Float64Array(3);
+  const demo = new GimbalDemo(context, url.values, () => url.save(), {
+    label: {
+      pt: 'Um avião preso a três anéis encaixados um no outro (um cardã): o externo vermelho, o do meio verde, o interno azul.',
+      en: 'An airplane held by three rings nested one in another (a gimbal): the outer one red, the middle one green, the inner one blue.',
+    },
+    motionNames: true,
+    onChange: ({ orientation }) => {
+      // Where the nose points: the airplane's +X axis, turned.
+      rotateVec3(nosePoint, orientation, [1, 0, 0]);
+      nose.textContent = t(
+        { pt: 'O nariz aponta para ({x}; {y}; {z})', en: 'The nose points along ({x}, {y}, {z})' },
+        {
+          x: formatNumber(nosePoint[0] as number, 3),
+          y: formatNumber(nosePoint[1] as number, 3),
+          z: formatNumber(nosePoint[2] as number, 3),
+        },
+      );
+    },
+  });
+  demo.orientationReadout.append(nose);
+  context.controls.append(demo.sequenceControl, demo.ringControls, demo.buttons);
+  context.readouts.append(demo.orientationReadout, demo.lockReadout);
+  return { dispose: () => demo.dispose() };
+});
