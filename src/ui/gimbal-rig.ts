@@ -110,10 +110,17 @@ export interface GimbalRigOptions {
 /** What the end-to-end tests use to drive the rig (documented test hook; see tests/e2e). */
 export interface GimbalRigTestHook {
   /**
-   * Where, in CSS pixels from the canvas's top left, a grab point of ring `ring` appears after the
-   * ring has turned `turnRadians` further about its axis; null if behind the camera.
+   * Where, in CSS pixels from the canvas's top left, the point of ring `ring`'s centre circle
+   * `phiRadians` around from its pin (65° unless given) appears after the ring has turned
+   * `turnRadians` further about its axis; null if behind the camera.
    */
-  ringHandle(ring: RingIndex, turnRadians: number): { x: number; y: number } | null;
+  ringHandle(
+    ring: RingIndex,
+    turnRadians: number,
+    phiRadians?: number,
+  ): { x: number; y: number } | null;
+  /** The ring a mouse press at (x, y) (CSS pixels in the canvas) would take, or null. */
+  pickAt(x: number, y: number): RingIndex | null;
   /** Draws `frames` frames at once, each waited for, and returns their mean time in ms. */
   timeFrames(frames: number): number;
 }
@@ -457,7 +464,11 @@ export class GimbalRig {
       start: this.angles[picked.ring] as number,
       motion: new RingDrag(axis, picked.point, RING_RADII[picked.ring], this.ray),
     };
-    canvas.setPointerCapture(event.pointerId);
+    try {
+      canvas.setPointerCapture(event.pointerId);
+    } catch {
+      // A pointer that is no longer active (or a synthetic one) cannot be captured: drag without.
+    }
     canvas.style.cursor = 'grabbing';
     this.stage?.requestRender();
     return true;
@@ -538,11 +549,9 @@ export class GimbalRig {
 
   private testHook(): GimbalRigTestHook {
     return {
-      ringHandle: (ring, turnRadians) => {
+      ringHandle: (ring, turnRadians, phi = (65 * Math.PI) / 180) => {
         const view = this.view();
         if (!view) return null;
-        // A point of the ring's centre circle 65° around from its pin, turned about the ring's axis.
-        const phi = (65 * Math.PI) / 180;
         const r = RING_RADII[ring];
         const local: Vec3 = [r * Math.cos(phi), r * Math.sin(phi), 0];
         const point = rotateVec3(new Float64Array(3), this.placed[ring], local);
@@ -555,6 +564,12 @@ export class GimbalRig {
         return projectPoint(screen, view, point)
           ? { x: screen[0] as number, y: screen[1] as number }
           : null;
+      },
+      pickAt: (x, y) => {
+        const box = this.stage?.canvas.getBoundingClientRect();
+        if (!box) return null;
+        const event = { clientX: box.left + x, clientY: box.top + y, pointerType: 'mouse' };
+        return this.pick(event as PointerEvent)?.ring ?? null;
       },
       timeFrames: (count) => {
         const canvas = this.stage?.canvas;

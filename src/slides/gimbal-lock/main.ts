@@ -7,7 +7,7 @@
  */
 import 'katex/dist/katex.min.css';
 import type { mat3 } from 'gl-matrix';
-import { mat3FromQuat, quatFromEuler, rotationAngleBetween, wrapAngle } from '../../math';
+import { lockSign, mat3FromQuat, quatFromEuler, rotationAngleBetween, wrapAngle } from '../../math';
 import type { AxisOrder } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
@@ -196,11 +196,20 @@ mountSlide((context) => {
             pt: '‖R − forma travada‖ = {d}: iguais. Só α + γ importa.',
             en: '‖R − locked form‖ = {d}: equal. Only α + γ matters.',
           }
-        : {
-            pt: '‖R − forma travada‖ = {d}: diferentes. Com β = {beta}, fora do travamento, α e γ contam cada um por si.',
-            en: '‖R − locked form‖ = {d}: different. With β = {beta}, away from the lock, α and γ count each on its own.',
-          },
-      { d: formatNumber(difference, 3), beta: formatAngle(angles[1]) },
+        : demo.rig.isLocked
+          ? {
+              pt: '‖R − forma travada‖ = {d}: diferentes. Em β = {beta} o cardã também trava, mas noutra forma: ali conta {combination}.',
+              en: '‖R − locked form‖ = {d}: different. At β = {beta} the gimbal locks too, but in another form: there {combination} counts.',
+            }
+          : {
+              pt: '‖R − forma travada‖ = {d}: diferentes. Com β = {beta}, fora do travamento, α e γ contam cada um por si.',
+              en: '‖R − locked form‖ = {d}: different. With β = {beta}, away from the lock, α and γ count each on its own.',
+            },
+      {
+        d: formatNumber(difference, 3),
+        beta: formatAngle(angles[1]),
+        combination: lockSign(angles, values.seq) > 0 ? 'α + γ' : 'α − γ',
+      },
     );
     differenceLine.classList.toggle('locked', equal);
   };
