@@ -61,7 +61,7 @@ export const RING_COLORS: readonly [Color, Color, Color] = [
 const HALO: Color = [1, 0.74, 0.1];
 const STAND: Color = [0.48, 0.5, 0.54];
 const WORLD_AXIS: Color = [0.62, 0.62, 0.6];
-const WORLD_AXIS_LENGTH = 2.3;
+const WORLD_AXIS_LENGTH = 2.2;
 /** The greek letter of each ring's angle. */
 export const RING_ANGLES = ['α', 'β', 'γ'] as const;
 /** Below this angle between the outer and inner axes the rig counts as locked (half a step). */
@@ -121,8 +121,11 @@ export interface GimbalRigTestHook {
   ): { x: number; y: number } | null;
   /** The ring a mouse press at (x, y) (CSS pixels in the canvas) would take, or null. */
   pickAt(x: number, y: number): RingIndex | null;
-  /** Draws `frames` frames at once, each waited for, and returns their mean time in ms. */
-  timeFrames(frames: number): number;
+  /**
+   * Draws `frames` frames at once, each waited for, and returns their mean time in ms; with
+   * `rebuildTraces` each frame also rebuilds the two paths, as a frame of a drag does.
+   */
+  timeFrames(frames: number, rebuildTraces?: boolean): number;
 }
 
 declare global {
@@ -372,9 +375,9 @@ export class GimbalRig {
     const tube = (radius: number, width: number, color: Color, dashed: boolean): GpuMesh | null =>
       radius > 0.02 ? createGpuMesh(gl, createTraceCircle(radius, width, color, { dashed })) : null;
     this.traceMeshes = {
-      alpha: tube(this.traceCircles.alpha.radius, 0.018, RING_COLORS[0], false),
+      alpha: tube(this.traceCircles.alpha.radius, 0.022, RING_COLORS[0], false),
       // A little thicker, so at the lock its dashes show on top of the solid red path.
-      gamma: tube(this.traceCircles.gamma.radius, 0.028, RING_COLORS[2], true),
+      gamma: tube(this.traceCircles.gamma.radius, 0.032, RING_COLORS[2], true),
     };
     this.tracesDirty = false;
   }
@@ -571,7 +574,7 @@ export class GimbalRig {
         const event = { clientX: box.left + x, clientY: box.top + y, pointerType: 'mouse' };
         return this.pick(event as PointerEvent)?.ring ?? null;
       },
-      timeFrames: (count) => {
+      timeFrames: (count, rebuildTraces = false) => {
         const canvas = this.stage?.canvas;
         const gl = canvas?.getContext('webgl2');
         if (!gl) return NaN;
@@ -579,7 +582,7 @@ export class GimbalRig {
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
         const start = performance.now();
         for (let i = 0; i < count; i++) {
-          this.tracesDirty = true;
+          if (rebuildTraces) this.tracesDirty = true;
           this.draw(gl, this.viewProjection);
           // readPixels waits for the frame (gl.finish does not, in Chromium).
           gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);

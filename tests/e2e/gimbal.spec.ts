@@ -275,12 +275,18 @@ test('frame time of the rig at 800×600', async ({ page }) => {
     canvas.style.aspectRatio = 'auto';
   });
   await expect.poll(() => page.evaluate(() => document.querySelector('canvas')!.width)).toBe(800);
-  const milliseconds = await page.evaluate(() => {
-    window.gimbalRigTest!.timeFrames(5); // warm up
-    return window.gimbalRigTest!.timeFrames(40);
+  const [milliseconds, whileDragging] = await page.evaluate(() => {
+    const hook = window.gimbalRigTest!;
+    hook.timeFrames(5); // warm up
+    return [hook.timeFrames(40), hook.timeFrames(40, true)];
   });
-  test.info().annotations.push({ type: 'frame time (ms)', description: milliseconds.toFixed(2) });
-  console.log(`gimbal rig frame at 800×600: ${milliseconds.toFixed(2)} ms`);
+  test.info().annotations.push({
+    type: 'frame time (ms)',
+    description: `${milliseconds.toFixed(2)}, ${whileDragging.toFixed(2)} while dragging`,
+  });
+  console.log(
+    `gimbal rig frame at 800×600: ${milliseconds.toFixed(2)} ms, ${whileDragging.toFixed(2)} ms with the paths rebuilt`,
+  );
   expect(milliseconds).toBeGreaterThan(0);
   // Generous: the budget is 8 ms on a quiet machine; this catches a runaway (say 10× the meshes).
   expect(milliseconds).toBeLessThan(40);

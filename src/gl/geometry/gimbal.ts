@@ -76,6 +76,7 @@ export function createTraceCircle(
   color: Color,
   { segments = 64, sides = 4, dashed = false } = {},
 ): Mesh {
+  if (!dashed) return createTorus(radius, tube, color, segments, sides);
   const builder = new MeshBuilder();
   const point = (i: number, j: number): Vec3 => {
     const u = (2 * Math.PI * i) / segments;
@@ -83,18 +84,15 @@ export function createTraceCircle(
     const r = radius + tube * Math.cos(v);
     return [r * Math.cos(u), r * Math.sin(u), tube * Math.sin(v)];
   };
-  for (let i = 0; i < segments; i++) {
-    if (dashed && i % 2 === 1) continue;
+  for (let i = 0; i < segments; i += 2) {
     for (let j = 0; j < sides; j++) {
       builder.polygon([point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)], color);
     }
-    if (dashed) {
-      // Close each dash at both ends.
-      const start = Array.from({ length: sides }, (_, j) => point(i, j));
-      const end = Array.from({ length: sides }, (_, j) => point(i + 1, j));
-      builder.polygon(start, color);
-      builder.polygon(end.reverse(), color);
-    }
+    // Close each dash at both ends.
+    const start = Array.from({ length: sides }, (_, j) => point(i, j));
+    const end = Array.from({ length: sides }, (_, j) => point(i + 1, j));
+    builder.polygon(start, color);
+    builder.polygon(end.reverse(), color);
   }
   return builder.build();
 }

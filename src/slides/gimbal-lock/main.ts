@@ -68,34 +68,6 @@ function setRows(out: mat3, rows: readonly number[]): mat3 {
   return out;
 }
 
-/** A 3×3 matrix's entries alone (the rotation checks are the live matrix's), in the same look. */
-class MatrixGrid {
-  readonly element: HTMLElement;
-  private readonly cells: HTMLElement[] = [];
-
-  constructor() {
-    const grid = h('div', { className: 'matrix-grid', role: 'table' });
-    for (let r = 0; r < 3; r++) {
-      const row = h('div', { role: 'row', className: 'matrix-row' });
-      for (let c = 0; c < 3; c++) {
-        const cell = h('span', { role: 'cell', className: 'value' });
-        this.cells[3 * c + r] = cell;
-        row.append(cell);
-      }
-      grid.append(row);
-    }
-    this.element = h(
-      'div',
-      { className: 'readout matrix-readout' },
-      h('div', { className: 'matrix-brackets' }, grid),
-    );
-  }
-
-  set(m: ArrayLike<number>): void {
-    this.cells.forEach((cell, i) => (cell.textContent = formatNumber(m[i] as number, 3)));
-  }
-}
-
 const STATE = defineState({
   ...gimbalFields({ seq: 'XYZ', alpha: deg(30), beta: deg(90), gamma: deg(20) }),
   preset: choice(['zxz', 'xyz', 'none'] as const, 'xyz'),
@@ -110,7 +82,7 @@ mountSlide((context) => {
   const m = new Float64Array(9);
   const formulaMatrix = new Float64Array(9);
   const live = new MatrixReadout(3);
-  const formula = new MatrixGrid();
+  const formula = new MatrixReadout(3, { showChecks: false });
   const caseLine = h('p', { className: 'readout-line formula-line' });
   const differenceLine = h('p', { className: 'readout-line lock-check' });
   const compareLine = h('p', { className: 'readout-line compare-line' });
@@ -276,6 +248,7 @@ mountSlide((context) => {
       unsubscribe();
       demo.dispose();
       live.dispose();
+      formula.dispose();
     },
   };
 });
