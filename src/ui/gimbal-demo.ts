@@ -355,8 +355,8 @@ export class GimbalDemo {
                 en: 'Close to the lock (β = {lock}): the axes of {outer} and {inner} almost line up.',
               }
             : {
-                pt: 'Livre: os três anéis giram em torno de três eixos diferentes. O travamento é em β = {lock}.',
-                en: 'Free: the three rings turn about three different axes. The lock is at β = {lock}.',
+                pt: 'Livre: os três anéis giram em torno de três eixos diferentes. O travamento mais próximo é em β = {lock}.',
+                en: 'Free: the three rings turn about three different axes. The nearest lock is at β = {lock}.',
               },
           { outer, inner, lock: lockBeta },
         );
