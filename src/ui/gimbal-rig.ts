@@ -156,7 +156,6 @@ export class GimbalRig {
     new Float64Array(4),
     new Float64Array(4),
   ];
-  private readonly standMount: quat = new Float64Array(4);
   private locked = false;
   private hovered: RingIndex | null = null;
   private drag: {
@@ -186,12 +185,14 @@ export class GimbalRig {
     alpha: null,
     gamma: null,
   };
-  private tracesDirty = true;
+  /** The radii the path meshes were built for (only the radius needs new geometry). */
+  private builtRadii = { alpha: -1, gamma: -1 };
   private readonly traceCircles = {
     alpha: { centre: new Float64Array(3), radius: 0, rotation: new Float64Array(4) },
     gamma: { centre: new Float64Array(3), radius: 0, rotation: new Float64Array(4) },
   };
   private readonly tip: vec3 = new Float64Array(3);
+  private readonly axis: vec3 = new Float64Array(3);
 
   constructor(
     host: HTMLElement,
@@ -291,17 +292,15 @@ export class GimbalRig {
     this.locked = lockAngle(this.angles, this.order) < LOCK_THRESHOLD;
     // The traced point now, and the circles it would run along as α alone, or γ alone, changed.
     rotateVec3(this.tip, this.frames[2], tracedPoint(this.order).point);
-    const axis = new Float64Array(3);
     for (const [name, ring] of [
       ['alpha', 0],
       ['gamma', 2],
     ] as const) {
-      ringAxis(axis, this.frames, this.order, ring);
+      ringAxis(this.axis, this.frames, this.order, ring);
       const circle = this.traceCircles[name];
-      circle.radius = circleAbout(circle.centre, this.tip, axis);
-      greatCircleRotation(circle.rotation, [0, 0, 1], axis);
+      circle.radius = circleAbout(circle.centre, this.tip, this.axis);
+      greatCircleRotation(circle.rotation, [0, 0, 1], this.axis);
     }
-    this.tracesDirty = true;
   }
 
   /** For each ring, the turn taking the torus's plane (local X, Y) to (its axis, the held axis). */
@@ -320,11 +319,13 @@ export class GimbalRig {
     for (const k of [0, 1, 2] as const) {
       basis(this.mounts[k], axes[k], ringHeldAxis(this.order, k));
     }
-    basis(this.standMount, axes[0], ringHeldAxis(this.order, 0));
   }
 
   private setup(gl: WebGL2RenderingContext): void {
     this.renderer = new MeshRenderer(gl);
+    // After a lost context the old paths died with it: build them anew.
+    this.traceMeshes = { alpha: null, gamma: null };
+    this.builtRadii = { alpha: -1, gamma: -1 };
     const worldAxes = new MeshBuilder('lines');
     for (let i = 0; i < 3; i++) {
       const end = [0, 0, 0].map((_, k) => (k === i ? WORLD_AXIS_LENGTH : 0)) as unknown as Vec3;
@@ -353,7 +354,6 @@ export class GimbalRig {
       airplane: createGpuMesh(gl, createAirplane()),
       marker: createGpuMesh(gl, createSphere(0.1, [1, 0.74, 0.1], 10, 5)),
     };
-    this.tracesDirty = true;
   }
 
   private teardown(): void {
@@ -365,21 +365,29 @@ export class GimbalRig {
     this.traceMeshes.alpha?.dispose();
     this.traceMeshes.gamma?.dispose();
     this.traceMeshes = { alpha: null, gamma: null };
+    this.builtRadii = { alpha: -1, gamma: -1 };
     this.renderer = undefined;
     this.gpu = undefined;
   }
 
+  /** Builds the two paths' meshes again where their radius changed (the rest is a transform). */
   private rebuildTraces(gl: WebGL2RenderingContext): void {
-    this.traceMeshes.alpha?.dispose();
-    this.traceMeshes.gamma?.dispose();
-    const tube = (radius: number, width: number, color: Color, dashed: boolean): GpuMesh | null =>
-      radius > 0.02 ? createGpuMesh(gl, createTraceCircle(radius, width, color, { dashed })) : null;
-    this.traceMeshes = {
-      alpha: tube(this.traceCircles.alpha.radius, 0.022, RING_COLORS[0], false),
+    const style = {
+      alpha: { width: 0.022, color: RING_COLORS[0], dashed: false },
       // A little thicker, so at the lock its dashes show on top of the solid red path.
-      gamma: tube(this.traceCircles.gamma.radius, 0.032, RING_COLORS[2], true),
+      gamma: { width: 0.032, color: RING_COLORS[2], dashed: true },
     };
-    this.tracesDirty = false;
+    for (const name of ['alpha', 'gamma'] as const) {
+      const radius = this.traceCircles[name].radius;
+      if (Math.abs(radius - this.builtRadii[name]) < 1e-4) continue;
+      this.traceMeshes[name]?.dispose();
+      const { width, color, dashed } = style[name];
+      this.traceMeshes[name] =
+        radius > 0.02
+          ? createGpuMesh(gl, createTraceCircle(radius, width, color, { dashed }))
+          : null;
+      this.builtRadii[name] = radius;
+    }
   }
 
   private draw(gl: WebGL2RenderingContext, viewProjection: mat4): void {
@@ -389,12 +397,13 @@ export class GimbalRig {
     const renderer = this.renderer;
     const gpu = this.gpu;
     if (!renderer || !gpu) return;
-    if (this.tracesDirty) this.rebuildTraces(gl);
+    this.rebuildTraces(gl);
     const active = this.drag?.ring ?? this.hovered;
 
     renderer.begin(viewProjection);
     renderer.draw(gpu.worldAxes);
-    renderer.draw(gpu.stand, this.standMount);
+    // The stand holds the outer ring's pins: it is placed as that ring's mount, unturned.
+    renderer.draw(gpu.stand, this.mounts[0]);
     renderer.draw(gpu.airplane, this.frames[2]);
     for (const k of [0, 1, 2] as const) {
       // The ring being dragged or pointed at is drawn brighter.
@@ -582,7 +591,7 @@ export class GimbalRig {
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
         const start = performance.now();
         for (let i = 0; i < count; i++) {
-          if (rebuildTraces) this.tracesDirty = true;
+          if (rebuildTraces) this.builtRadii = { alpha: -1, gamma: -1 };
           this.draw(gl, this.viewProjection);
           // readPixels waits for the frame (gl.finish does not, in Chromium).
           gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);

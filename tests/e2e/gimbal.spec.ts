@@ -9,6 +9,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { watchConsole } from './console';
+import { distinctColours } from './pixels';
 
 const open = async (page: Page, slug: string, query = '') => {
   const problems = watchConsole(page);
@@ -290,4 +291,22 @@ test('frame time of the rig at 800×600', async ({ page }) => {
   expect(milliseconds).toBeGreaterThan(0);
   // Generous: the budget is 8 ms on a quiet machine; this catches a runaway (say 10× the meshes).
   expect(milliseconds).toBeLessThan(40);
+});
+
+test('the rig draws again after its WebGL context is lost and restored', async ({ page }) => {
+  const problems = await open(page, 'yaw-pitch-roll');
+  const canvas = page.locator('.stage-canvas');
+  await page.evaluate(async () => {
+    const gl = document.querySelector('canvas')!.getContext('webgl2')!;
+    const extension = gl.getExtension('WEBGL_lose_context')!;
+    extension.loseContext();
+    await new Promise((resolve) => setTimeout(resolve, 100));
+    extension.restoreContext();
+  });
+  // The paths are rebuilt with the rest: drag the inner ring and see the scene change.
+  await expect.poll(() => distinctColours(page, canvas)).toBeGreaterThan(12);
+  const before = await canvas.screenshot();
+  await typeAngle(page, 3, '60');
+  await expect.poll(async () => (await canvas.screenshot()).equals(before)).toBe(false);
+  expect(problems).toEqual([]);
 });
