@@ -361,7 +361,11 @@ export class GimbalDemo {
           { outer, inner, lock: lockBeta },
         );
     this.status.classList.toggle('locked', locked);
-    this.anglesLine.textContent = `α = ${formatAngle(angles[0])}, β = ${formatAngle(angles[1])}, γ = ${formatAngle(angles[2])}; ${combination} = ${formatAngle(combined)}`;
+    // The combination only means something at (or near) the lock.
+    const near = distance < Math.PI / 18;
+    this.anglesLine.textContent =
+      `α = ${formatAngle(angles[0])}, β = ${formatAngle(angles[1])}, γ = ${formatAngle(angles[2])}` +
+      (near ? `; ${combination} = ${formatAngle(combined)}` : '');
     this.sliders.forEach((slider, k) => {
       const flagged = locked && k !== 1;
       slider.element.classList.toggle('locked', flagged);
