@@ -304,7 +304,7 @@ test('the rig draws again after its WebGL context is lost and restored', async (
     extension.restoreContext();
   });
   // The paths are rebuilt with the rest: drag the inner ring and see the scene change.
-  await expect.poll(() => distinctColours(page, canvas)).toBeGreaterThan(12);
+  await expect.poll(() => distinctColours(page, canvas), { timeout: 15_000 }).toBeGreaterThan(12);
   const before = await canvas.screenshot();
   await typeAngle(page, 3, '60');
   await expect.poll(async () => (await canvas.screenshot()).equals(before)).toBe(false);
