@@ -4,3 +4,4 @@ export { createCube } from './cube';
 export { createAirplane } from './airplane';
 export * from './shapes';
 export * from './trace';
+export * from './gimbal';

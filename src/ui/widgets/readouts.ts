@@ -80,10 +80,13 @@ export class MatrixReadout {
   private value: ReadonlyMat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
   private readonly unsubscribe: () => void;
 
-  /** `showEntries: false` keeps only the checks (when the entries are shown elsewhere). */
+  /**
+   * `showEntries: false` keeps only the checks (when the entries are shown elsewhere);
+   * `showChecks: false` only the entries (for a matrix known to be a rotation, shown beside one).
+   */
   constructor(
     private readonly digits = 3,
-    { showEntries = true } = {},
+    { showEntries = true, showChecks = true } = {},
   ) {
     this.orthogonality = h('span', { className: 'check' });
     this.det = h('span', { className: 'check' });
@@ -92,7 +95,7 @@ export class MatrixReadout {
       'figure',
       { className: 'readout matrix-readout' },
       showEntries ? this.grid.element : null,
-      h('figcaption', {}, this.orthogonality, this.det, this.verdict),
+      showChecks ? h('figcaption', {}, this.orthogonality, this.det, this.verdict) : null,
     );
     this.unsubscribe = onPreferencesChange(() => this.render());
     this.render();
