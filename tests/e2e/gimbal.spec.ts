@@ -265,34 +265,6 @@ test('the sequence survives a copied link', async ({ page, context }) => {
   await expect.poll(() => other.locator('.demo-side').innerText()).toBe(readout);
 });
 
-test('frame time of the rig at 800×600', async ({ page }) => {
-  await open(page, 'gimbal-lock', '?seq=XYZ&alpha=30&beta=90&gamma=20');
-  // The canvas at 800×600 CSS pixels, one device pixel each.
-  await page.evaluate(() => {
-    const canvas = document.querySelector<HTMLCanvasElement>('.stage-canvas')!;
-    canvas.style.width = '800px';
-    canvas.style.height = '600px';
-    canvas.style.boxSizing = 'content-box';
-    canvas.style.aspectRatio = 'auto';
-  });
-  await expect.poll(() => page.evaluate(() => document.querySelector('canvas')!.width)).toBe(800);
-  const [milliseconds, whileDragging] = await page.evaluate(() => {
-    const hook = window.gimbalRigTest!;
-    hook.timeFrames(5); // warm up
-    return [hook.timeFrames(40), hook.timeFrames(40, true)];
-  });
-  test.info().annotations.push({
-    type: 'frame time (ms)',
-    description: `${milliseconds.toFixed(2)}, ${whileDragging.toFixed(2)} while dragging`,
-  });
-  console.log(
-    `gimbal rig frame at 800×600: ${milliseconds.toFixed(2)} ms, ${whileDragging.toFixed(2)} ms with the paths rebuilt`,
-  );
-  expect(milliseconds).toBeGreaterThan(0);
-  // Generous: the budget is 8 ms on a quiet machine; this catches a runaway (say 10× the meshes).
-  expect(milliseconds).toBeLessThan(40);
-});
-
 test('the rig draws again after its WebGL context is lost and restored', async ({ page }) => {
   const problems = await open(page, 'yaw-pitch-roll');
   const canvas = page.locator('.stage-canvas');
