@@ -99,6 +99,8 @@ interface Preset {
   readonly label: Bilingual;
   readonly a: YawPitchRoll;
   readonly b: YawPitchRoll;
+  /** Where the camera looks from, if the preset is best seen from elsewhere (radians). */
+  readonly camera?: { readonly azimuth: number; readonly elevation: number };
 }
 
 const PRESETS: readonly Preset[] = [
@@ -113,6 +115,8 @@ const PRESETS: readonly Preset[] = [
     label: { pt: 'Perto do travamento', en: 'Near gimbal lock' },
     a: [deg(20), deg(-70), deg(0)],
     b: [deg(-150), deg(-70), deg(-170)],
+    // From above: the paths run around the top of the sphere.
+    camera: { azimuth: deg(-58), elevation: deg(62) },
   },
   {
     label: { pt: 'Cruzando ±180°', en: 'Across ±180°' },
@@ -131,6 +135,7 @@ const PRESETS: readonly Preset[] = [
   },
 ];
 const START = PRESETS[0] as Preset;
+const START_CAMERA = { azimuth: deg(-58), elevation: deg(24) };
 
 const STATE = defineState({
   ...orientationPairFields(START.a, START.b),
@@ -333,7 +338,7 @@ mountSlide((context) => {
         dynamic = [];
       },
     },
-    { azimuth: deg(-58), elevation: deg(24), distance: 6.9, target: [0, 0, 0] },
+    { ...START_CAMERA, distance: 6.9, target: [0, 0, 0] },
   );
 
   /** The unit nose direction of a unit quaternion: the rotation matrix's first column, +X's image. */
@@ -426,7 +431,10 @@ mountSlide((context) => {
     pair.set(randomAngles(), randomAngles()),
   );
   const presetButtons = PRESETS.map((preset) =>
-    actionButton(preset.label, () => pair.set(preset.a, preset.b)),
+    actionButton(preset.label, () => {
+      if (stage) Object.assign(stage.camera, preset.camera ?? START_CAMERA);
+      pair.set(preset.a, preset.b);
+    }),
   );
 
   const sequenceBoxes = SEQUENCES.map((seq) => {

@@ -92,7 +92,7 @@ const SLICE_MS = 8;
 /** Where the two airplanes stand: to the left and right of the starting camera's view. */
 const CAMERA_AZIMUTH = deg(-62);
 const RIGHT: Vec3 = [-Math.sin(CAMERA_AZIMUTH), Math.cos(CAMERA_AZIMUTH), 0];
-const SPACING = 1.4;
+const SPACING = 1.3;
 const LERP_AT: Vec3 = [-SPACING * RIGHT[0], -SPACING * RIGHT[1], 0];
 const SLERP_AT: Vec3 = [SPACING * RIGHT[0], SPACING * RIGHT[1], 0];
 const PLANE_SCALE = 0.95;
@@ -187,7 +187,7 @@ mountSlide((context) => {
         for (const arrow of arrows) arrow.dispose();
       },
     },
-    { azimuth: CAMERA_AZIMUTH, elevation: deg(22), distance: 6.6, target: [0, 0, 0] },
+    { azimuth: CAMERA_AZIMUTH, elevation: deg(22), distance: 7, target: [0, 0, 0] },
   );
   const above =
     (at: Vec3): (() => Vec3) =>
@@ -411,7 +411,8 @@ mountSlide((context) => {
       h('div', { className: 'drift-output' }, plotHost, checkpoints),
     ),
   );
-  context.stage.parentElement?.append(panel);
+  // After the demo's section, not in it: the sticky 3D view would slide over it on scroll.
+  context.stage.closest('.demo')?.after(panel);
 
   let run: DriftRun | null = null;
   let timer = 0;
