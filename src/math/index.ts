@@ -17,3 +17,4 @@ export * from './sphere';
 export * from './arcball';
 export * from './random';
 export * from './symbolic';
+export * from './quat-algebra';

@@ -134,3 +134,95 @@ function setVec3(out: vec3, x: number, y: number, z: number): vec3 {
   out[2] = z;
   return out;
 }
+
+/**
+ * The point of the sphere of radius `radius` at a longitude (about +Z, from +X toward +Y) and a
+ * latitude (up from the XY plane toward +Z), both in radians.
+ */
+export function pointFromLongitudeLatitude(
+  out: vec3,
+  longitudeInRadians: number,
+  latitudeInRadians: number,
+  radius = 1,
+): vec3 {
+  const c = Math.cos(latitudeInRadians);
+  out[0] = radius * c * Math.cos(longitudeInRadians);
+  out[1] = radius * c * Math.sin(longitudeInRadians);
+  out[2] = radius * Math.sin(latitudeInRadians);
+  return out;
+}
+
+/**
+ * The longitude in (−π, π] and latitude in [−π/2, π/2] of the direction of p (the inverse of
+ * `pointFromLongitudeLatitude`). At the poles the longitude is 0; the zero vector gives (0, 0).
+ * Writes [longitude, latitude] into out.
+ */
+export function longitudeLatitudeFromPoint(
+  out: [number, number],
+  p: ReadonlyVec3,
+): [number, number] {
+  const x = p[0],
+    y = p[1],
+    z = p[2];
+  const horizontal = Math.sqrt(x * x + y * y);
+  out[0] = horizontal > 0 ? Math.atan2(y, x) : 0;
+  out[1] = horizontal > 0 || z !== 0 ? Math.atan2(z, horizontal) : 0;
+  if (out[0] === -Math.PI) out[0] = Math.PI;
+  return out;
+}
+
+/**
+ * Where the ray origin + t·direction (t ≥ 0) meets the sphere of radius `radius` about the origin:
+ * its first crossing (`side` 'front') or its second ('back'), written into out. When the ray
+ * misses the sphere (or the sphere is behind it), out is the sphere's point nearest the ray's line,
+ * on its silhouette as seen along the ray, and the result is false; so a drag that leaves the
+ * sphere slides along its rim. `direction` need not be unit; a zero direction misses.
+ */
+export function intersectRaySphere(
+  out: vec3,
+  origin: ReadonlyVec3,
+  rayDirection: ReadonlyVec3,
+  radius: number,
+  side: 'front' | 'back' = 'front',
+): boolean {
+  const dx = rayDirection[0],
+    dy = rayDirection[1],
+    dz = rayDirection[2];
+  const dd = dx * dx + dy * dy + dz * dz;
+  const ox = origin[0],
+    oy = origin[1],
+    oz = origin[2];
+  if (!(dd > 0)) {
+    if (direction(out, origin) === 0) setVec3(out, radius, 0, 0);
+    else setVec3(out, out[0] * radius, out[1] * radius, out[2] * radius);
+    return false;
+  }
+  // |o + t d|² = r²: t² dd + 2 t (o·d) + |o|² − r² = 0.
+  const b = ox * dx + oy * dy + oz * dz;
+  const c = ox * ox + oy * oy + oz * oz - radius * radius;
+  const discriminant = b * b - dd * c;
+  if (discriminant >= 0) {
+    const root = Math.sqrt(discriminant);
+    const t = side === 'front' ? (-b - root) / dd : (-b + root) / dd;
+    if (t >= 0) {
+      setVec3(out, ox + t * dx, oy + t * dy, oz + t * dz);
+      return true;
+    }
+  }
+  // The line's point nearest the centre, pushed out to the sphere.
+  const t = -b / dd;
+  setVec3(out, ox + t * dx, oy + t * dy, oz + t * dz);
+  if (direction(out, out) === 0) {
+    // The line runs through the centre (only possible with the sphere behind): any rim point.
+    const helper: ReadonlyVec3 = Math.abs(dx) < 0.9 * Math.sqrt(dd) ? [1, 0, 0] : [0, 1, 0];
+    setVec3(
+      out,
+      dy * helper[2] - dz * helper[1],
+      dz * helper[0] - dx * helper[2],
+      dx * helper[1] - dy * helper[0],
+    );
+    direction(out, out);
+  }
+  setVec3(out, out[0] * radius, out[1] * radius, out[2] * radius);
+  return false;
+}

@@ -112,6 +112,15 @@ export const slides: readonly Slide[] = [
       en: 'The 12 axis sequences, each intrinsic or extrinsic: 24 conventions, and why intrinsic XYZ is extrinsic zyx backwards.',
     },
   },
+  {
+    slug: 'sphere-rotation',
+    part: 'quaternions',
+    title: { pt: 'Rotações na esfera', en: 'Rotations on the sphere' },
+    summary: {
+      pt: 'O caminho mais curto de P a P′ é um arco de grande círculo; girar em torno da sua normal P × P′ leva um ponto ao outro.',
+      en: 'The shortest way from P to P′ is a great-circle arc; turning about its normal P × P′ takes one point to the other.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

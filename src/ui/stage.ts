@@ -2,7 +2,7 @@
  * A demo's 3D stage: the canvas with its WebGL2 context and frame loop, an orbiting camera the
  * reader drags (with sliders as the keyboard alternative), and clean-up when the page is left.
  */
-import { mat4, type ReadonlyVec3 } from 'gl-matrix';
+import { mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import { createContext, showNoWebGL } from '../gl/context';
 import { FrameLoop, type FrameInfo } from '../gl/frame';
 import { lookAtPerspective } from '../gl/renderer';
@@ -39,6 +39,8 @@ export interface Stage {
   /** Replaces the labels drawn over the scene. */
   setLabels(labels: readonly StageLabel[]): void;
   readonly camera: OrbitCamera;
+  /** The view-projection of the last frame drawn (to pick points under the pointer). */
+  readonly viewProjection: ReadonlyMat4;
   requestRender(): void;
   /** Frames drawn so far (tests check that idle means none). */
   framesDrawn(): number;
@@ -177,6 +179,7 @@ export function createStage(
       loop.requestRender();
     },
     camera,
+    viewProjection,
     requestRender: () => loop.requestRender(),
     framesDrawn: () => loop.framesDrawn,
     onCameraChange: null,

@@ -431,9 +431,18 @@ function unitTuple(q: readonly number[]): QuatTuple | undefined {
  * A rotation quaternion [x, y, z, w] (the site's order), `x,y,z,w` in the URL with 6 decimals.
  * Read values are normalized (a 'normalized' notice unless |q| was within 1e-5 of 1); the zero
  * quaternion is invalid. The sign is kept (q and −q stay distinct in the URL).
+ *
+ * With `unit: false`, any quaternion (for the algebra slides): kept as read, zero included, each
+ * component clamped to [min, max] (default ±1e6) with a 'clamped' notice.
  */
-export function quaternion(options: { default: QuatTuple }): Field<QuatTuple> {
+export function quaternion(options: {
+  default: QuatTuple;
+  unit?: boolean;
+  min?: number;
+  max?: number;
+}): Field<QuatTuple> {
   checkDefault(isFiniteTuple(options.default, 4), 'quaternion', options.default);
+  if (options.unit === false) return anyQuaternion(options);
   const fallback = unitTuple(options.default);
   if (!fallback) throw new RangeError('quaternion: the default must not be the zero quaternion.');
   const format = (q: QuatTuple) => q.map((c) => formatDecimal(c, QUAT_DECIMALS)).join(',');
@@ -467,6 +476,50 @@ export function quaternion(options: { default: QuatTuple }): Field<QuatTuple> {
     },
     encode(value) {
       return format((isFiniteTuple(value, 4) && unitTuple(value)) || fallback);
+    },
+  };
+}
+
+/**
+ * `quaternion({ unit: false })`: any four numbers x,y,z,w, each clamped to [min, max], written
+ * exactly (the shortest text that reads back as the same number).
+ */
+function anyQuaternion(options: {
+  default: QuatTuple;
+  min?: number;
+  max?: number;
+}): Field<QuatTuple> {
+  const min = options.min ?? -1e6;
+  const max = options.max ?? 1e6;
+  checkBounds(min, max, 'quaternion');
+  const valid = (q: unknown): q is QuatTuple =>
+    isFiniteTuple(q, 4) && q.every((c) => c >= min && c <= max);
+  checkDefault(valid(options.default), 'quaternion', options.default);
+  const [x, y, z, w] = options.default;
+  const fallback: QuatTuple = [x + 0, y + 0, z + 0, w + 0];
+  const format = (q: QuatTuple) => q.map(formatExact).join(',');
+  const range = rangeText(min, max);
+  const expected: Bilingual = {
+    pt: `quatro números x,y,z,w separados por vírgulas${range ? `, cada um ${range.pt}` : ''}`,
+    en: `four comma-separated numbers x,y,z,w${range ? `, each ${range.en}` : ''}`,
+  };
+  return {
+    type: 'quaternion',
+    default: fallback,
+    decode(raw, key) {
+      const q = readComponents(raw, 4);
+      if (!q) return invalid(raw, key, expected, format(fallback));
+      const value = q.map((c) => clamp(c, min, max)) as unknown as QuatTuple;
+      if (!range || value.every((c, i) => c === q[i])) return { ok: true, value };
+      return {
+        ok: true,
+        value,
+        kind: 'clamped',
+        message: clampedMessage(raw, key, range, { pt: format(value), en: format(value) }),
+      };
+    },
+    encode(value) {
+      return format(valid(value) ? value : fallback);
     },
   };
 }

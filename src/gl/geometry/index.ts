@@ -8,5 +8,7 @@ export {
   createAxisLines,
   createGreatCircle,
   createSphere,
+  createSphereGrid,
   createTorus,
+  createTube,
 } from './shapes';

@@ -4,10 +4,13 @@
  * a frame at 800×600).
  */
 import {
+  add,
   AXIS_COLORS,
   cross,
   MeshBuilder,
   normalize,
+  scale,
+  sub,
   type Color,
   type Mesh,
   type Vec3,
@@ -140,4 +143,91 @@ export function createAxisLines(length: number): Mesh {
     lines.segment([-end[0], -end[1], -end[2]], end, color);
   });
   return lines.build();
+}
+
+/**
+ * A tube of `radius` along a polyline (an arc on a sphere, a path): a ring of `sides` corners at
+ * every point, each ring's frame carried from the last by parallel transport so the tube does not
+ * twist; open ends are capped. 2·sides triangles a segment. Fewer than two distinct points give an
+ * empty mesh.
+ */
+export function createTube(points: readonly Vec3[], radius: number, color: Color, sides = 8): Mesh {
+  const builder = new MeshBuilder();
+  const path = points.filter((p, i) => i === 0 || distance(p, points[i - 1] as Vec3) > 1e-9);
+  if (path.length < 2) return builder.build();
+  const tangents = path.map((_, i) =>
+    normalize(
+      sub(path[Math.min(i + 1, path.length - 1)] as Vec3, path[Math.max(i - 1, 0)] as Vec3),
+    ),
+  );
+  const first = tangents[0] as Vec3;
+  let u = normalize(cross(first, Math.abs(first[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
+  const rings = path.map((centre, k) => {
+    const tangent = tangents[k] as Vec3;
+    // Parallel transport: drop the part of the last normal along the new tangent.
+    u = normalize(sub(u, scale(tangent, dot(u, tangent))));
+    const v = cross(tangent, u);
+    return Array.from({ length: sides }, (_, i) => {
+      const a = (2 * Math.PI * i) / sides;
+      return add(centre, add(scale(u, radius * Math.cos(a)), scale(v, radius * Math.sin(a))));
+    });
+  });
+  for (let k = 0; k + 1 < rings.length; k++) {
+    const a = rings[k] as Vec3[],
+      b = rings[k + 1] as Vec3[];
+    for (let i = 0; i < sides; i++) {
+      const j = (i + 1) % sides;
+      builder.polygon([a[i] as Vec3, a[j] as Vec3, b[j] as Vec3, b[i] as Vec3], color);
+    }
+  }
+  builder.polygon([...(rings[0] as Vec3[])].reverse(), color);
+  builder.polygon(rings[rings.length - 1] as Vec3[], color);
+  return builder.build();
+}
+
+/**
+ * Lines of longitude and latitude on a sphere of `radius` (a globe's grid, to read a sphere's
+ * shape and turn): `meridians` half-circles from pole to pole and `parallels` circles between the
+ * poles (the equator among them when the count is odd). Drawn with gl.LINES.
+ */
+export function createSphereGrid(
+  radius: number,
+  color: Color,
+  meridians = 12,
+  parallels = 5,
+  segments = 48,
+): Mesh {
+  const lines = new MeshBuilder('lines');
+  const point = (longitude: number, latitude: number): Vec3 => [
+    radius * Math.cos(latitude) * Math.cos(longitude),
+    radius * Math.cos(latitude) * Math.sin(longitude),
+    radius * Math.sin(latitude),
+  ];
+  for (let m = 0; m < meridians; m++) {
+    const longitude = (2 * Math.PI * m) / meridians;
+    for (let s = 0; s < segments / 2; s++) {
+      const a = Math.PI * (s / (segments / 2) - 0.5);
+      const b = Math.PI * ((s + 1) / (segments / 2) - 0.5);
+      lines.segment(point(longitude, a), point(longitude, b), color);
+    }
+  }
+  for (let k = 1; k <= parallels; k++) {
+    const latitude = Math.PI * (k / (parallels + 1) - 0.5);
+    for (let s = 0; s < segments; s++) {
+      lines.segment(
+        point((2 * Math.PI * s) / segments, latitude),
+        point((2 * Math.PI * (s + 1)) / segments, latitude),
+        color,
+      );
+    }
+  }
+  return lines.build();
+}
+
+function dot(a: Vec3, b: Vec3): number {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+function distance(a: Vec3, b: Vec3): number {
+  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
