@@ -121,6 +121,33 @@ export const slides: readonly Slide[] = [
       en: 'The shortest way from P to P′ is a great-circle arc; turning about its normal P × P′ takes one point to the other.',
     },
   },
+  {
+    slug: 'quaternions',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios', en: 'Quaternions' },
+    summary: {
+      pt: 'Hamilton, Dublin, 1843: quatro componentes e i² = j² = k² = ijk = −1. A tabela de 1, i, j, k, produto a produto.',
+      en: 'Hamilton, Dublin, 1843: four components and i² = j² = k² = ijk = −1. The table of 1, i, j, k, product by product.',
+    },
+  },
+  {
+    slug: 'quaternion-properties',
+    part: 'quaternions',
+    title: { pt: 'Propriedades dos quatérnios', en: 'Properties of quaternions' },
+    summary: {
+      pt: 'Não comutativo, mas associativo e distributivo; escalares comutam; q⁻¹ = ⟨q₀, −v⟩/|q|². Tudo conferido com números.',
+      en: 'Not commutative, but associative and distributive; scalars commute; q⁻¹ = ⟨q₀, −v⟩/|q|². All checked with numbers.',
+    },
+  },
+  {
+    slug: 'quaternion-product',
+    part: 'quaternions',
+    title: { pt: 'O produto de quatérnios', en: 'The quaternion product' },
+    summary: {
+      pt: 'Uma calculadora: os 16 termos de pq, um a um, reagrupados em ⟨p₀q₀ − p·q, p₀q + q₀p + p × q⟩.',
+      en: 'A calculator: the 16 terms of pq, one by one, regrouped into ⟨p₀q₀ − p·q, p₀q + q₀p + p × q⟩.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */
