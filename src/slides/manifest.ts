@@ -140,12 +140,30 @@ export const slides: readonly Slide[] = [
     },
   },
   {
+    slug: 'unit-quaternions',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios unitários', en: 'Unit quaternions' },
+    summary: {
+      pt: 'Com |q| = 1 os quatérnios formam a hiperesfera S³; o ângulo entre dois deles em 4D é metade do ângulo da rotação em 3D.',
+      en: 'With |q| = 1 quaternions form the hypersphere S³; the 4D angle between two of them is half the 3D rotation angle.',
+    },
+  },
+  {
     slug: 'quaternion-product',
     part: 'quaternions',
     title: { pt: 'O produto de quatérnios', en: 'The quaternion product' },
     summary: {
       pt: 'Uma calculadora: os 16 termos de pq, um a um, reagrupados em ⟨p₀q₀ − p·q, p₀q + q₀p + p × q⟩.',
       en: 'A calculator: the 16 terms of pq, one by one, regrouped into ⟨p₀q₀ − p·q, p₀q + q₀p + p × q⟩.',
+    },
+  },
+  {
+    slug: 'quaternion-rotation',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios e rotações', en: 'Quaternions and rotations' },
+    summary: {
+      pt: 'Giro de θ em torno do eixo a: q = ⟨cos θ/2, a sen θ/2⟩. Componha duas rotações, q₂q₁, e troque a ordem.',
+      en: 'A turn by θ about the axis a: q = ⟨cos θ/2, a sin θ/2⟩. Compose two rotations, q₂q₁, and swap the order.',
     },
   },
 ];

@@ -6,13 +6,7 @@
  */
 import type { ReadonlyQuat, ReadonlyVec3 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../gl/buffers';
-import {
-  createAirplane,
-  createArrow,
-  createAxisLines,
-  createCube,
-  type Color,
-} from '../gl/geometry';
+import { createAirplane, createArrow, createAxisLines, createCube } from '../gl/geometry';
 import { MeshRenderer } from '../gl/renderer';
 import { greatCircleRotation, normalizeQuat } from '../math';
 import { AXIS_ARROW } from './sphere-scene';

@@ -169,21 +169,26 @@ export class SpherePointSliders {
   private readonly latitude: AngleSlider;
   private readonly angles: [number, number] = [0, 0];
 
+  /**
+   * `name` prefixes the sliders' labels ("P: longitude"); `title`, the group's legend, defaults to
+   * the name. `extra` elements (an angle slider) go at the end of the group.
+   */
   constructor(
-    title: Bilingual,
+    name: Bilingual,
     longitudeInRadians: number,
     latitudeInRadians: number,
     onInput: (longitudeInRadians: number, latitudeInRadians: number) => void,
+    { title = name, extra = [] }: { title?: Bilingual; extra?: readonly HTMLElement[] } = {},
   ) {
     this.longitude = new AngleSlider({
-      label: { pt: `${title.pt}: longitude`, en: `${title.en}: longitude` },
+      label: { pt: `${name.pt}: longitude`, en: `${name.en}: longitude` },
       minRadians: -Math.PI,
       maxRadians: Math.PI,
       valueRadians: longitudeInRadians,
       onInput: (value) => onInput(value, this.latitude.radians),
     });
     this.latitude = new AngleSlider({
-      label: { pt: `${title.pt}: latitude`, en: `${title.en}: latitude` },
+      label: { pt: `${name.pt}: latitude`, en: `${name.en}: latitude` },
       minRadians: -Math.PI / 2,
       maxRadians: Math.PI / 2,
       valueRadians: latitudeInRadians,
@@ -195,6 +200,7 @@ export class SpherePointSliders {
       legend(title),
       this.longitude.element,
       this.latitude.element,
+      ...extra,
     );
   }
 

@@ -89,3 +89,8 @@ export const HANDLE_COLORS: readonly [Color, Color] = [
 export const HIGHLIGHT: Color = [0.85, 0.62, 0.05];
 /** Axes of rotation drawn as arrows. */
 export const AXIS_ARROW: Color = [0.22, 0.24, 0.3];
+
+/** The direction d scaled by s, as a plain tuple (a point on the sphere of radius s). */
+export function scaled(d: ArrayLike<number>, s: number): [number, number, number] {
+  return [(d[0] as number) * s, (d[1] as number) * s, (d[2] as number) * s];
+}

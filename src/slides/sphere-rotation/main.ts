@@ -33,11 +33,19 @@ import { onPreferencesChange } from '../../ui/preferences';
 import { formatVector } from '../../ui/quaternion-text';
 import { mountSlide } from '../../ui/shell';
 import { directionAt, SpherePicker, SpherePointSliders } from '../../ui/sphere-picker';
-import { AXIS_ARROW, GlassSphere, HANDLE_COLORS, HIGHLIGHT, Marker } from '../../ui/sphere-scene';
+import {
+  AXIS_ARROW,
+  GlassSphere,
+  HANDLE_COLORS,
+  HIGHLIGHT,
+  Marker,
+  scaled,
+} from '../../ui/sphere-scene';
 import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { angle, choice, defineState, number } from '../../ui/url-state';
-import { Choice, PlayPause } from '../../ui/widgets/controls';
+import { Choice } from '../../ui/widgets/controls';
+import { ProgressPlayer } from '../../ui/progress-player';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 
@@ -108,11 +116,6 @@ mountSlide((context) => {
   let builtFor = '';
   const circleTurn = new Float64Array(4);
   const arrowTurn = new Float64Array(4);
-  const scaled = (v: ArrayLike<number>, s: number): Vec3 => [
-    (v[0] as number) * s,
-    (v[1] as number) * s,
-    (v[2] as number) * s,
-  ];
   /** The arc from P to P′ and the radii to them: rebuilt when P or P′ move. */
   const rebuild = (gl: WebGL2RenderingContext) => {
     const key = `${values.lon1},${values.lat1},${values.lon2},${values.lat2}`;
@@ -315,42 +318,26 @@ mountSlide((context) => {
         { percent: String(Math.round(value * 100)), angle: formatAngle(value * theta) },
       ),
     onInput: (value) => {
-      stopPlaying();
+      play.stop();
       values.t = value;
       changed();
     },
   });
-  let animation = 0;
-  let last = 0;
-  const tick = (time: number) => {
-    const elapsed = last ? (time - last) / 1000 : 0;
-    last = time;
-    values.t = Math.min(1, Math.round((values.t + elapsed / SECONDS) * 1000) / 1000);
-    progress.set(values.t);
-    if (values.t >= 1) {
-      play.set(false);
-      changed();
-      return;
-    }
-    changed(false);
-    animation = requestAnimationFrame(tick);
-  };
-  const play = new PlayPause((playing) => {
-    cancelAnimationFrame(animation);
-    if (!playing) {
+  const play = new ProgressPlayer({
+    max: 1,
+    seconds: SECONDS,
+    get: () => values.t,
+    set: (value) => {
+      values.t = value;
+      progress.set(value);
+    },
+    frame: () => changed(false),
+    stopped: () => {
       values.t = Math.round(values.t * 100) / 100;
+      progress.set(values.t);
       changed();
-      return;
-    }
-    if (values.t >= 1) values.t = 0;
-    last = 0;
-    animation = requestAnimationFrame(tick);
+    },
   });
-  function stopPlaying(): void {
-    if (!play.isPlaying) return;
-    cancelAnimationFrame(animation);
-    play.set(false);
-  }
   const modelChoice = new Choice(
     { pt: 'Modelo', en: 'Model' },
     [
@@ -469,7 +456,6 @@ mountSlide((context) => {
 
   return {
     dispose() {
-      cancelAnimationFrame(animation);
       picker?.dispose();
       stage?.dispose();
       for (const widget of [pointP, pointPPrime, progress, play, modelChoice, quaternion])

@@ -18,8 +18,12 @@ export class QuaternionReadout {
   private value: ReadonlyQuat = [0, 0, 0, 1];
   private readonly unsubscribe: () => void;
 
-  constructor(private readonly digits = 4) {
-    const names = ['q0', 'q1', 'q2', 'q3'];
+  /** `name` is the quaternion's letter in the component names (q0 … q3, p0 … p3). */
+  constructor(
+    private readonly digits = 4,
+    private readonly name = 'q',
+  ) {
+    const names = [0, 1, 2, 3].map((i) => `${name}${i}`);
     const units = ['', 'i', 'j', 'k'];
     this.cells = names.map(() => h('span', { className: 'value' }));
     this.caption = h('span', { className: 'readout-caption' });
@@ -54,7 +58,7 @@ export class QuaternionReadout {
   /** The text a screen reader would hear, for the demo's polite summary. */
   summary(): string {
     const [x, y, z, w] = [this.value[0], this.value[1], this.value[2], this.value[3]];
-    return `q = ${[w, x, y, z].map((c) => formatNumber(c, 3)).join('; ')}`;
+    return `${this.name} = ${[w, x, y, z].map((c) => formatNumber(c, 3)).join('; ')}`;
   }
 
   dispose(): void {
