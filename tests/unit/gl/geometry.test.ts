@@ -7,7 +7,9 @@ import {
   createCube,
   createGreatCircle,
   createSphere,
+  createSphereGrid,
   createTorus,
+  createTube,
   primitiveCount,
   type Mesh,
 } from '../../../src/gl/geometry';
@@ -162,5 +164,48 @@ describe('meshes', () => {
       expect(Math.hypot(x, y, z)).toBeCloseTo(2, 5);
       expect((x + y) / Math.SQRT2).toBeCloseTo(0, 5);
     }
+  });
+});
+
+describe('createTube', () => {
+  it('rings a polyline with 2·sides triangles a segment, plus two caps, all around the path', () => {
+    const points: [number, number, number][] = Array.from({ length: 11 }, (_, k) => {
+      const a = (k / 10) * Math.PI;
+      return [Math.cos(a), Math.sin(a), 0];
+    });
+    const mesh = createTube(points, 0.05, RED, 8);
+    // 10 segments × 8 quads × 2 triangles, and two octagon caps of 6 triangles.
+    expect(primitiveCount(mesh)).toBe(10 * 8 * 2 + 2 * 6);
+    for (let i = 0; i < mesh.positions.length / 3; i++) {
+      const [x, y, z] = vertex(mesh, i);
+      // Every vertex is a tube radius away from the unit circle the path follows.
+      expect(Math.hypot(Math.hypot(x, y) - 1, z)).toBeCloseTo(0.05, 2);
+    }
+  });
+
+  it('gives an empty mesh for fewer than two distinct points', () => {
+    expect(primitiveCount(createTube([[1, 2, 3]], 0.1, RED))).toBe(0);
+    expect(
+      primitiveCount(
+        createTube(
+          [
+            [1, 2, 3],
+            [1, 2, 3],
+          ],
+          0.1,
+          RED,
+        ),
+      ),
+    ).toBe(0);
+  });
+});
+
+describe('createSphereGrid', () => {
+  it('draws meridians and parallels as segments on the sphere', () => {
+    const mesh = createSphereGrid(2, RED, 12, 5, 48);
+    expect(mesh.mode).toBe('lines');
+    expect(primitiveCount(mesh)).toBe(12 * 24 + 5 * 48);
+    for (let i = 0; i < mesh.positions.length / 3; i++)
+      expect(Math.hypot(...vertex(mesh, i))).toBeCloseTo(2, 5);
   });
 });

@@ -4,6 +4,9 @@ import {
   angle4D,
   greatCircleRotation,
   hamilton,
+  intersectRaySphere,
+  longitudeLatitudeFromPoint,
+  pointFromLongitudeLatitude,
   quatFromAxisAngle,
   rotateVec3,
   rotationAngleBetween,
@@ -125,5 +128,73 @@ describe('4D and 3D angles', () => {
     const b = quatFromAxisAngle(q4(), [1, 0, 0], 2e-10);
     expect(angle4D(a, b)).toBeCloseTo(1e-10, 22);
     expect(rotationAngleBetween(a, b)).toBeCloseTo(2e-10, 22);
+  });
+});
+
+describe('longitude and latitude', () => {
+  it('go to a point and back', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: -Math.PI + 1e-9, max: Math.PI, noNaN: true }),
+        fc.double({ min: -Math.PI / 2 + 1e-6, max: Math.PI / 2 - 1e-6, noNaN: true }),
+        (longitude, latitude) => {
+          const p = pointFromLongitudeLatitude(v3(), longitude, latitude, 2);
+          expect(Math.hypot(...p)).toBeCloseTo(2, 12);
+          const out: [number, number] = [0, 0];
+          longitudeLatitudeFromPoint(out, p);
+          expect(out[0]).toBeCloseTo(longitude, 9);
+          expect(out[1]).toBeCloseTo(latitude, 9);
+        },
+      ),
+      RUNS,
+    );
+  });
+
+  it('put the axes where the names say, and give the poles longitude 0', () => {
+    expectClose(pointFromLongitudeLatitude(v3(), 0, 0), [1, 0, 0], 1e-15);
+    expectClose(pointFromLongitudeLatitude(v3(), Math.PI / 2, 0), [0, 1, 0], 1e-15);
+    expectClose(pointFromLongitudeLatitude(v3(), 0, Math.PI / 2), [0, 0, 1], 1e-15);
+    const out: [number, number] = [1, 1];
+    expect(longitudeLatitudeFromPoint(out, [0, 0, -3])).toEqual([0, -Math.PI / 2]);
+    expect(longitudeLatitudeFromPoint(out, [0, 0, 0])).toEqual([0, 0]);
+    expect(longitudeLatitudeFromPoint(out, [-1, -0, 0])[0]).toBe(Math.PI);
+  });
+});
+
+describe('intersectRaySphere', () => {
+  it('finds the front and back crossings', () => {
+    const out = v3();
+    expect(intersectRaySphere(out, [5, 0, 0], [-1, 0, 0], 2)).toBe(true);
+    expectClose(out, [2, 0, 0]);
+    expect(intersectRaySphere(out, [5, 0, 0], [-3, 0, 0], 2, 'back')).toBe(true);
+    expectClose(out, [-2, 0, 0]);
+    // From inside, the front crossing is behind: the ray's own crossing is the far one.
+    expect(intersectRaySphere(out, [0, 0, 0], [0, 1, 0], 1, 'back')).toBe(true);
+    expectClose(out, [0, 1, 0]);
+  });
+
+  it('takes the rim point nearest a ray that misses', () => {
+    const out = v3();
+    expect(intersectRaySphere(out, [5, 3, 0], [-1, 0, 0], 2)).toBe(false);
+    expectClose(out, [0, 2, 0]);
+    // The sphere behind the ray.
+    expect(intersectRaySphere(out, [5, 1, 0], [1, 0, 0], 2)).toBe(false);
+    expect(Math.hypot(...out)).toBeCloseTo(2, 12);
+    expect(allFinite(out)).toBe(true);
+    // A zero direction: still a point on the sphere, never NaN.
+    expect(intersectRaySphere(out, [0, 0, 3], [0, 0, 0], 2)).toBe(false);
+    expectClose(out, [0, 0, 2]);
+  });
+
+  it('always lands on the sphere', () => {
+    fc.assert(
+      fc.property(vec3Arb(10), vec3Arb(1), (origin, direction) => {
+        const out = v3();
+        intersectRaySphere(out, origin, direction, 1.5);
+        expect(allFinite(out)).toBe(true);
+        expect(Math.hypot(...out)).toBeCloseTo(1.5, 9);
+      }),
+      RUNS,
+    );
   });
 });

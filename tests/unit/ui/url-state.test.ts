@@ -501,3 +501,40 @@ describe('mergeSearch and writeUrl', () => {
     expect(calls).toHaveLength(1);
   });
 });
+
+describe('quaternion({ unit: false })', () => {
+  const free = defineState({
+    p: quaternion({ default: [1, -1, 3, 2], unit: false, min: -100, max: 100 }),
+  });
+
+  it('keeps any quaternion as read, zero included, without a notice', () => {
+    expect(free.parse('p=0,0,0,0')).toEqual({ values: { p: [0, 0, 0, 0] }, notices: [] });
+    expect(free.parse('p=1,2,3,4').values.p).toEqual([1, 2, 3, 4]);
+    expect(free.parse('p=-0,0.5,1e-3,-7').values.p).toEqual([0, 0.5, 0.001, -7]);
+  });
+
+  it('clamps each component and says so; rejects malformed values', () => {
+    const { values, notices } = free.parse('p=1000,0,0,-1000');
+    expect(values.p).toEqual([100, 0, 0, -100]);
+    expect(kinds(notices)).toEqual(['p:clamped']);
+    for (const raw of ['1,2,3', '1,2,3,x', '1,2,3,1e999']) {
+      const parsed = free.parse(`p=${raw}`);
+      expect(parsed.values.p).toEqual([1, -1, 3, 2]);
+      expect(kinds(parsed.notices)).toEqual(['p:invalid']);
+    }
+  });
+
+  it('writes components exactly, so a link gives back the same numbers', () => {
+    fc.assert(
+      fc.property(
+        fc.tuple(...[0, 1, 2, 3].map(() => fc.double({ min: -100, max: 100, noNaN: true }))),
+        (components) => {
+          const p = components.map((c) => c + 0) as unknown as [number, number, number, number];
+          expect(free.parse(free.serialize({ p })).values.p).toEqual(p);
+        },
+      ),
+      RUNS,
+    );
+    expect(free.serialize({ p: [1, -1, 3, 2] })).toBe('');
+  });
+});
