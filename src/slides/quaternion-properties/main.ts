@@ -302,7 +302,7 @@ mountSlide((context) => {
     alpha.write([values.s], 3, force);
     roll.textContent = t({ pt: 'Sortear outros p, q, r', en: 'Roll new p, q, r' });
     seedText.textContent = t({ pt: 'semente {seed}', en: 'seed {seed}' }, { seed: values.seed });
-    const headers = table.querySelectorAll('th');
+    const headers = table.querySelectorAll('thead th');
     const headerTexts: Bilingual[] = [
       { pt: 'Propriedade', en: 'Property' },
       { pt: 'Os dois lados', en: 'Both sides' },

@@ -66,7 +66,9 @@ export class NumberFields {
     let ok = true;
     values.forEach((value, i) => {
       const bad = !Number.isFinite(value);
-      this.inputs[i]?.toggleAttribute('aria-invalid', bad);
+      // aria-invalid="" means false to assistive technology: write "true" or nothing.
+      if (bad) this.inputs[i]?.setAttribute('aria-invalid', 'true');
+      else this.inputs[i]?.removeAttribute('aria-invalid');
       if (bad) ok = false;
     });
     if (!ok)
