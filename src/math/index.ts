@@ -18,3 +18,4 @@ export * from './arcball';
 export * from './random';
 export * from './symbolic';
 export * from './gimbal';
+export * from './quat-algebra';

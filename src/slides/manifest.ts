@@ -149,6 +149,60 @@ export const slides: readonly Slide[] = [
     },
   },
   {
+    slug: 'sphere-rotation',
+    part: 'quaternions',
+    title: { pt: 'Rotações na esfera', en: 'Rotations on the sphere' },
+    summary: {
+      pt: 'O caminho mais curto de P a P′ é um arco de grande círculo; girar em torno da sua normal P × P′ leva um ponto ao outro.',
+      en: 'The shortest way from P to P′ is a great-circle arc; turning about its normal P × P′ takes one point to the other.',
+    },
+  },
+  {
+    slug: 'quaternions',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios', en: 'Quaternions' },
+    summary: {
+      pt: 'Hamilton, Dublin, 1843: quatro componentes e i² = j² = k² = ijk = −1. A tabela de 1, i, j, k, produto a produto.',
+      en: 'Hamilton, Dublin, 1843: four components and i² = j² = k² = ijk = −1. The table of 1, i, j, k, product by product.',
+    },
+  },
+  {
+    slug: 'quaternion-properties',
+    part: 'quaternions',
+    title: { pt: 'Propriedades dos quatérnios', en: 'Properties of quaternions' },
+    summary: {
+      pt: 'Não comutativo, mas associativo e distributivo; escalares comutam; q⁻¹ = ⟨q₀, −v⟩/|q|². Tudo conferido com números.',
+      en: 'Not commutative, but associative and distributive; scalars commute; q⁻¹ = ⟨q₀, −v⟩/|q|². All checked with numbers.',
+    },
+  },
+  {
+    slug: 'unit-quaternions',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios unitários', en: 'Unit quaternions' },
+    summary: {
+      pt: 'Com |q| = 1 os quatérnios formam a hiperesfera S³; o ângulo entre dois deles em 4D é metade do ângulo da rotação em 3D.',
+      en: 'With |q| = 1 quaternions form the hypersphere S³; the 4D angle between two of them is half the 3D rotation angle.',
+    },
+  },
+  {
+    slug: 'quaternion-product',
+    part: 'quaternions',
+    title: { pt: 'O produto de quatérnios', en: 'The quaternion product' },
+    summary: {
+      pt: 'Uma calculadora: os 16 termos de pq, um a um, reagrupados em ⟨p₀q₀ − p·q, p₀q + q₀p + p × q⟩.',
+      en: 'A calculator: the 16 terms of pq, one by one, regrouped into ⟨p₀q₀ − p·q, p₀q + q₀p + p × q⟩.',
+    },
+  },
+  {
+    slug: 'quaternion-rotation',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios e rotações', en: 'Quaternions and rotations' },
+    summary: {
+      pt: 'Giro de θ em torno do eixo a: q = ⟨cos θ/2, a sen θ/2⟩. Componha duas rotações, q₂q₁, e troque a ordem.',
+      en: 'A turn by θ about the axis a: q = ⟨cos θ/2, a sin θ/2⟩. Compose two rotations, q₂q₁, and swap the order.',
+    },
+  },
+  {
     slug: 'rotating-points',
     part: 'quaternions',
     title: { pt: 'Quatérnios unitários e rotações', en: 'Unit quaternions and rotations' },
