@@ -15,3 +15,4 @@ export * from './complex';
 export * from './sphere';
 export * from './arcball';
 export * from './random';
+export * from './sequence';

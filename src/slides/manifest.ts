@@ -94,6 +94,33 @@ export const slides: readonly Slide[] = [
       en: 'Orthogonal matrices with determinant 1: the columns are the rotated basis. Edit an entry and see what breaks.',
     },
   },
+  {
+    slug: 'commutativity',
+    part: 'matrices-and-euler',
+    title: { pt: 'Comutatividade', en: 'Commutativity' },
+    summary: {
+      pt: 'Rx(90°)·Ry(90°) não é Ry(90°)·Rx(90°): as duas ordens lado a lado, passo a passo, com os produtos certos.',
+      en: 'Rx(90°)·Ry(90°) is not Ry(90°)·Rx(90°): both orders side by side, step by step, with the true products.',
+    },
+  },
+  {
+    slug: 'equivalences',
+    part: 'matrices-and-euler',
+    title: { pt: 'Equivalências', en: 'Equivalences' },
+    summary: {
+      pt: 'Sequências diferentes, mesma orientação: Ry(180°)·Rx(180°) = Rz(180°). Monte as suas e compare.',
+      en: 'Different sequences, one orientation: Ry(180°)·Rx(180°) = Rz(180°). Build your own and compare.',
+    },
+  },
+  {
+    slug: 'rotation-order',
+    part: 'matrices-and-euler',
+    title: { pt: 'Ordem das rotações', en: 'Order of rotations' },
+    summary: {
+      pt: 'Os mesmos três ângulos em torno dos eixos fixos do mundo ou dos eixos que giram com o corpo: poses diferentes.',
+      en: 'The same three angles about the fixed world axes or about the axes that turn with the body: different poses.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

@@ -50,7 +50,7 @@ export type Decoded<T> =
   | { readonly ok: false; readonly message: Bilingual };
 
 export type FieldType =
-  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3';
+  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3' | 'sequence';
 
 export interface Field<T> {
   readonly type: FieldType;

@@ -2,4 +2,11 @@
 export * from './mesh';
 export { createCube } from './cube';
 export { createAirplane } from './airplane';
-export { createArrow, createAxes, createGreatCircle, createSphere, createTorus } from './shapes';
+export {
+  createArrow,
+  createAxes,
+  createAxisLines,
+  createGreatCircle,
+  createSphere,
+  createTorus,
+} from './shapes';

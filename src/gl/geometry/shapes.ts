@@ -131,3 +131,16 @@ export function createAxes(length = 1): Mesh {
   builder.append(createArrow(length, AXIS_COLORS[2]));
   return builder.build();
 }
+
+/**
+ * The three coordinate axes as thin lines through the origin, from −length to +length, X red,
+ * Y green, Z blue: a faint fixed reference beside solid arrows.
+ */
+export function createAxisLines(length = 1): Mesh {
+  const lines = new MeshBuilder('lines');
+  AXIS_COLORS.forEach((color, i) => {
+    const end: Vec3 = [i === 0 ? length : 0, i === 1 ? length : 0, i === 2 ? length : 0];
+    lines.segment([-end[0], -end[1], -end[2]], end, color);
+  });
+  return lines.build();
+}

@@ -79,10 +79,13 @@ export class MatrixReadout {
   private value: ReadonlyMat3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
   private readonly unsubscribe: () => void;
 
-  /** `showEntries: false` keeps only the checks (when the entries are shown elsewhere). */
+  /**
+   * `showEntries: false` keeps only the checks (when the entries are shown elsewhere);
+   * `showChecks: false` only the entries (when every matrix shown is a rotation by construction).
+   */
   constructor(
     private readonly digits = 3,
-    { showEntries = true } = {},
+    { showEntries = true, showChecks = true } = {},
   ) {
     const grid = h('div', { className: 'matrix-grid', role: 'table' });
     for (let r = 0; r < 3; r++) {
@@ -101,7 +104,7 @@ export class MatrixReadout {
       'figure',
       { className: 'readout matrix-readout' },
       showEntries ? h('div', { className: 'matrix-brackets' }, grid) : null,
-      h('figcaption', {}, this.orthogonality, this.det, this.verdict),
+      showChecks ? h('figcaption', {}, this.orthogonality, this.det, this.verdict) : null,
     );
     this.unsubscribe = onPreferencesChange(() => this.render());
     this.render();
