@@ -8,7 +8,7 @@ import 'katex/dist/katex.min.css';
 import { quatFromSequence, type AxisIndex } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { heading, legend } from '../../ui/localized';
+import { heading, legend, paragraph } from '../../ui/localized';
 import { createModelStage, sideBySide } from '../../ui/model-stage';
 import { onPreferencesChange } from '../../ui/preferences';
 import {
@@ -233,14 +233,13 @@ mountSlide((context) => {
     h('fieldset', {}, legend({ pt: 'Passo a passo', en: 'Step by step' }), player.element, status),
     model.element,
   );
-  const productsNote = h('p', { className: 'readout-caption' });
-  const renderNote = () =>
-    (productsNote.textContent = t({
+  const productsNote = paragraph(
+    {
       pt: 'Com vetores-coluna, o fator da direita age primeiro: em A = P·Q o modelo gira Q e depois P, sempre em torno dos eixos fixos do mundo.',
       en: 'With column vectors the right factor acts first: in A = P·Q the model turns by Q and then by P, always about the fixed world axes.',
-    }));
-  renderNote();
-  onPreferencesChange(renderNote);
+    },
+    'readout-caption',
+  );
   context.readouts.append(
     heading({ pt: 'Os dois produtos', en: 'The two products' }),
     productsNote,
