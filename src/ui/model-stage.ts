@@ -18,6 +18,9 @@ import {
 import { MeshRenderer } from '../gl/renderer';
 import { greatCircleRotation, rotateVec3, type AxisIndex } from '../math';
 import type { Bilingual } from './bilingual';
+import { h } from './dom';
+import { onPreferencesChange } from './preferences';
+import { t } from './strings';
 import { createStage, type OrbitCamera, type Stage, type StageLabel } from './stage';
 
 export type ModelKind = 'cube' | 'airplane';
@@ -266,6 +269,8 @@ export function createModelStage(host: HTMLElement, options: ModelStageOptions):
     return list;
   }
 
+  const viewButtons = stage ? orbitButtons(host, stage) : null;
+
   return {
     stage,
     slots,
@@ -287,6 +292,7 @@ export function createModelStage(host: HTMLElement, options: ModelStageOptions):
       stage?.requestRender();
     },
     dispose() {
+      viewButtons?.();
       stage?.dispose();
     },
   };
@@ -305,4 +311,77 @@ function cross(out: Float64Array, a: ReadonlyVec3, b: ReadonlyVec3): Float64Arra
 function normalize(v: Float64Array): void {
   const length = Math.hypot(v[0] as number, v[1] as number, v[2] as number) || 1;
   for (let i = 0; i < 3; i++) v[i] = (v[i] as number) / length;
+}
+
+const ORBIT_STEP = (15 * Math.PI) / 180;
+const MAX_ELEVATION = (85 * Math.PI) / 180;
+
+/**
+ * Buttons that orbit the camera as dragging does, for keyboards (and for a teacher at a
+ * projector), and one that goes back to the first view. Returns their clean-up.
+ */
+function orbitButtons(host: HTMLElement, stage: Stage): () => void {
+  const camera = stage.camera;
+  const initial = { azimuth: camera.azimuth, elevation: camera.elevation };
+  const move = (azimuth: number, elevation: number) => () => {
+    camera.azimuth += azimuth;
+    camera.elevation = Math.max(
+      -MAX_ELEVATION,
+      Math.min(MAX_ELEVATION, camera.elevation + elevation),
+    );
+    stage.requestRender();
+  };
+  const buttons: { text: string; label: Bilingual; action: () => void }[] = [
+    {
+      text: '◀',
+      label: { pt: 'Girar a vista para a esquerda', en: 'Orbit the view left' },
+      action: move(-ORBIT_STEP, 0),
+    },
+    {
+      text: '▶',
+      label: { pt: 'Girar a vista para a direita', en: 'Orbit the view right' },
+      action: move(ORBIT_STEP, 0),
+    },
+    {
+      text: '▲',
+      label: { pt: 'Ver mais de cima', en: 'View from higher up' },
+      action: move(0, ORBIT_STEP),
+    },
+    {
+      text: '▼',
+      label: { pt: 'Ver mais de baixo', en: 'View from lower down' },
+      action: move(0, -ORBIT_STEP),
+    },
+    {
+      text: '',
+      label: { pt: 'Vista inicial', en: 'First view' },
+      action: () => {
+        camera.azimuth = initial.azimuth;
+        camera.elevation = initial.elevation;
+        stage.requestRender();
+      },
+    },
+  ];
+  const elements = buttons.map(({ text, action }) => {
+    const element = h('button', { type: 'button' }, text);
+    element.addEventListener('click', action);
+    return element;
+  });
+  const row = h('div', { className: 'button-row view-buttons', role: 'group' }, ...elements);
+  const render = () => {
+    row.setAttribute('aria-label', t({ pt: 'Vista', en: 'View' }));
+    buttons.forEach(({ text, label }, i) => {
+      const element = elements[i] as HTMLButtonElement;
+      element.title = t(label);
+      if (text) element.setAttribute('aria-label', t(label));
+      else element.textContent = t(label);
+    });
+  };
+  render();
+  host.append(row);
+  const unsubscribe = onPreferencesChange(render);
+  return () => {
+    unsubscribe();
+    row.remove();
+  };
 }

@@ -298,9 +298,7 @@ mountSlide((context) => {
   );
   context.readouts.append(
     heading({ pt: 'A pose agora', en: 'The pose now' }),
-    poseFormula,
-    poseNow.element,
-    poseCaption,
+    h('div', { className: 'pose-readout' }, poseFormula, poseNow.element, poseCaption),
     heading({ pt: 'Onde cada leitura termina', en: 'Where each reading ends' }),
     h('div', { className: 'reading-pair' }, readings.body.element, readings.world.element),
     comparison.element,
