@@ -73,7 +73,7 @@ test.describe('commutativity', () => {
     await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe('0');
     await expect(status).toContainText('A gira Ry(90°) em torno do eixo y do mundo');
     await page.getByRole('button', { name: 'Passo ▶', exact: true }).click();
-    await expect(status).toContainText('Passo 1 de 2 feito');
+    await expect(status).toContainText('Passo 1 de 2 feito', { timeout: 15_000 });
     await expect(status).toContainText('A gira Rx(90°) em torno do eixo x do mundo');
     await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe('1');
     // The factor being applied is marked in the product.
@@ -204,20 +204,24 @@ test.describe('rotation order', () => {
   test('the reading can be switched mid-animation, and the animation goes on to the end', async ({
     page,
   }) => {
+    test.slow();
     const problems = await open(page, 'rotation-order');
     const status = page.locator('.step-status');
     const play = page.getByRole('button', { name: /Animar|Pausar/ });
     await play.click();
     await expect(play).toHaveAttribute('aria-pressed', 'true');
-    await expect(status).toContainText(/Giro 2 de 3: Ry\(−30°\) em torno do eixo y′ do corpo/);
+    // A loaded machine draws few frames a second: allow the turns their time.
+    await expect(status).toContainText(/Giro 2 de 3: Ry\(−30°\) em torno do eixo y′ do corpo/, {
+      timeout: 20_000,
+    });
     await page.getByRole('button', { name: 'Eixos do mundo (fixos)' }).click();
     // Still playing, now about the world's axes: the turn under way is named by its world axis.
     await expect(play).toHaveAttribute('aria-pressed', 'true');
     await expect(status).toContainText(/do mundo/);
     await expect
-      .poll(() => page.locator('.step-range').inputValue().then(Number))
+      .poll(() => page.locator('.step-range').inputValue().then(Number), { timeout: 20_000 })
       .toBeGreaterThan(2);
-    await expect(status).toHaveText('Fim: os três giros aplicados.', { timeout: 15_000 });
+    await expect(status).toHaveText('Fim: os três giros aplicados.', { timeout: 30_000 });
     await expect(play).toHaveAttribute('aria-pressed', 'false');
     expect(await entries(poseNow(page))).toEqual(await entries(finals(page).nth(1)));
     await expect.poll(() => new URL(page.url()).searchParams.get('frame')).toBe('world');

@@ -55,8 +55,9 @@ export function productText(steps: Sequence, frame: AxisFrame): string {
 }
 
 /**
- * The product as HTML: R<sub>x</sub>(90°) ⋅ R<sub>y</sub>(90°), the turn `current` (0-based, in
- * application order) marked as being applied, the ones already applied marked done.
+ * The product as HTML: R<sub>x</sub>(90°) · R<sub>y</sub>(90°). With a `progress` strictly between
+ * the ends (see `quatFromSequence`), the factor being applied is marked current and those already
+ * applied done.
  */
 export function productNodes(steps: Sequence, frame: AxisFrame, progress?: number): Node[] {
   if (steps.length === 0) return [h('span', { className: 'factor' }, 'I')];

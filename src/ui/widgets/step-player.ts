@@ -152,7 +152,7 @@ export class StepPlayer {
   }
 
   private tick(time: number): void {
-    const seconds = this.last ? Math.min(0.1, (time - this.last) / 1000) : 0;
+    const seconds = this.last ? Math.min(0.25, (time - this.last) / 1000) : 0;
     this.last = time;
     const perStep = this.options.secondsPerStep ?? 1.6;
     let next = this.value;
