@@ -89,7 +89,7 @@ const BASIS: readonly ReadonlyVec3[] = [
 
 export function createModelStage(host: HTMLElement, options: ModelStageOptions): ModelStage {
   const { reach } = options;
-  const arrowReach = reach * 1.18;
+  const arrowReach = reach * 1.12;
   const ringRadius = reach * 0.78;
   const coneLength = reach * 0.2;
   const bodyLength = reach * 0.92;
@@ -260,10 +260,17 @@ export function createModelStage(host: HTMLElement, options: ModelStageOptions):
         });
       if (cue)
         list.push({
-          text: `${cue.sense > 0 ? '↺' : '↻'} ${cue.label}`,
+          text: cue.label,
           className: `axis-${'xyz'[cue.axis]} turning`,
-          // Read at every frame: the cue is replaced as the turn goes, its label kept.
-          at: () => pointAt(slot.position, slot.turning?.direction ?? Z, arrowReach * 1.12),
+          // Read at every frame: the cue is replaced as the turn goes, its label kept. It names
+          // the line, so it goes to whichever end points away from the other models (side by
+          // side, two arrows may point at each other); the cones on the ring give the sense.
+          at: () => {
+            const d = slot.turning?.direction ?? Z;
+            const p = slot.position;
+            const inward = p[0] * d[0] + p[1] * d[1] + p[2] * d[2] < -1e-9;
+            return pointAt(p, d, (inward ? -1 : 1) * arrowReach * 1.12);
+          },
         });
     }
     return list;
@@ -280,10 +287,7 @@ export function createModelStage(host: HTMLElement, options: ModelStageOptions):
     },
     update() {
       const key = slots
-        .map(
-          (s) =>
-            `${s.title}|${s.turning ? `${s.turning.label}${s.turning.axis}${s.turning.sense}` : ''}`,
-        )
+        .map((s) => `${s.title}|${s.turning ? `${s.turning.label}${s.turning.axis}` : ''}`)
         .join('/');
       if (key !== labelKey) {
         labelKey = key;

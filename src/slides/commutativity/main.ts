@@ -64,7 +64,7 @@ mountSlide((context) => {
     ];
   };
 
-  const [left, right] = sideBySide(3.1, AZIMUTH);
+  const [left, right] = sideBySide(3.4, AZIMUTH);
   const view = createModelStage(context.stage, {
     label: {
       pt: 'Dois modelos iguais lado a lado: à esquerda A = P·Q, à direita B = Q·P, cada um girado passo a passo em torno dos eixos do mundo.',
@@ -72,7 +72,7 @@ mountSlide((context) => {
     },
     positions: [left, right],
     model: values.model,
-    camera: { azimuth: AZIMUTH, elevation: deg(20), distance: 7.2, target: [0, 0, 0.2] },
+    camera: { azimuth: AZIMUTH, elevation: deg(20), distance: 7.6, target: [0, 0, 0.2] },
     reach: 1.25,
   });
 

@@ -54,7 +54,7 @@ mountSlide((context) => {
   const stepCount = () => Math.max(1, values.A.length, values.B.length);
   const local = (steps: Sequence) => (Math.min(values.t, stepCount()) * steps.length) / stepCount();
 
-  const [left, right] = sideBySide(3.1, AZIMUTH);
+  const [left, right] = sideBySide(3.4, AZIMUTH);
   const view = createModelStage(context.stage, {
     label: {
       pt: 'Dois modelos iguais lado a lado: à esquerda a sequência A, à direita a sequência B, girando ao mesmo tempo.',
@@ -62,7 +62,7 @@ mountSlide((context) => {
     },
     positions: [left, right],
     model: values.model,
-    camera: { azimuth: AZIMUTH, elevation: deg(20), distance: 7.2, target: [0, 0, 0.2] },
+    camera: { azimuth: AZIMUTH, elevation: deg(20), distance: 7.6, target: [0, 0, 0.2] },
     reach: 1.25,
   });
 
