@@ -134,6 +134,10 @@ test.describe('equivalences', () => {
     page,
   }) => {
     await open(page, 'equivalences', '?lang=en');
+    // A turn added to a sequence shown at its end keeps it at the end.
+    await page.getByRole('combobox', { name: 'A, turn 3: axis' }).selectOption('z');
+    await expect(page.locator('.step-range')).toHaveValue('3');
+    await expect(page.locator('.step-status')).toContainText('both sequences have finished');
     await page.getByRole('button', { name: 'Intrinsic XYZ = extrinsic zyx' }).click();
     const readouts = page.locator('.demo-readouts');
     await expect(readouts.locator('.convention-line').first()).toHaveText(

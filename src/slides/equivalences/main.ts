@@ -126,11 +126,17 @@ mountSlide((context) => {
     if (speak) context.announce(comparison.summary());
   }
 
+  values.t = Math.min(values.t, stepCount());
   const player = progressPlayer(url, stepCount(), render);
 
+  // A sequence shown at its end stays at the end when a turn is added or taken away.
+  let shownSteps = stepCount();
   const changed = () => {
-    player.setSteps(stepCount());
-    values.t = Math.min(values.t, stepCount());
+    const atEnd = values.t >= shownSteps - 1e-9;
+    shownSteps = stepCount();
+    values.t = atEnd ? shownSteps : Math.min(values.t, shownSteps);
+    player.setSteps(shownSteps);
+    if (!player.isPlaying) player.set(values.t);
     url.save();
     render();
   };
@@ -167,9 +173,7 @@ mountSlide((context) => {
     sideA.frames.set(fa);
     sideB.editor.set(b);
     sideB.frames.set(fb);
-    player.setSteps(stepCount());
-    values.t = stepCount();
-    player.set(values.t);
+    values.t = ROWS; // the end, once clamped to the new sequences
     changed();
   };
   const presets = presetRow({ pt: 'Exemplos', en: 'Examples' }, [

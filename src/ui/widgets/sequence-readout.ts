@@ -10,6 +10,7 @@ import {
   mat3FromSequence,
   quatFromSequence,
   rotationAngleBetween,
+  sameOrientation,
   sequenceConvention,
   type AxisFrame,
 } from '../../math';
@@ -249,10 +250,6 @@ export class ComparisonReadout {
     return this.verdict.textContent ?? '';
   }
 
-  get same(): boolean {
-    return frobeniusDistance(this.a, this.b) < SAME_TOLERANCE;
-  }
-
   /** Compares two orientations; `reason` (optional) explains the verdict. */
   set(
     a: ReadonlyMat3,
@@ -276,7 +273,7 @@ export class ComparisonReadout {
   private render(): void {
     const [a, b] = this.names;
     const distance = frobeniusDistance(this.a, this.b);
-    const same = distance < SAME_TOLERANCE;
+    const same = sameOrientation(this.a, this.b, SAME_TOLERANCE);
     this.distance.replaceChildren(
       '‖',
       ...nameNodes(a),
