@@ -19,3 +19,4 @@ export * from './random';
 export * from './symbolic';
 export * from './gimbal';
 export * from './quat-algebra';
+export * from './sequence';

@@ -58,7 +58,8 @@ export type FieldType =
   | 'subset'
   | 'quaternion'
   | 'vector3'
-  | 'direction';
+  | 'direction'
+  | 'sequence';
 
 export interface Field<T> {
   readonly type: FieldType;
