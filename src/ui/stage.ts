@@ -49,6 +49,13 @@ export interface Stage {
 
 const MAX_ELEVATION = (85 * Math.PI) / 180;
 
+export interface StageOptions {
+  /** Whether dragging the canvas orbits the camera (default true); off when the drag does something else. */
+  readonly orbit?: boolean;
+  /** The hint under the canvas (default: the orbit hint, `dragHint`). */
+  readonly hint?: Bilingual;
+}
+
 /**
  * Puts a canvas in `host` and runs `scene` in it. Without WebGL2 the canvas is replaced by a clear
  * message and null is returned.
@@ -72,7 +79,9 @@ export function createStage(
   label: Bilingual,
   scene: StageScene,
   camera: OrbitCamera,
+  options: StageOptions = {},
 ): Stage | null {
+  const orbit = options.orbit ?? true;
   const canvas = h('canvas', { className: 'stage-canvas', role: 'img' });
   const overlay = h('div', { className: 'stage-labels', 'aria-hidden': 'true' });
   const frame = h('div', { className: 'stage-frame' }, canvas, overlay);
@@ -81,7 +90,7 @@ export function createStage(
   let labels: { label: StageLabel; element: HTMLElement }[] = [];
   const renderLabels = () => {
     canvas.setAttribute('aria-label', t(label));
-    hint.textContent = t('dragHint');
+    hint.textContent = t(options.hint ?? 'dragHint');
   };
   renderLabels();
   const unsubscribe = onPreferencesChange(renderLabels);
@@ -139,10 +148,12 @@ export function createStage(
   const onUp = (event: PointerEvent) => {
     if (drag && event.pointerId === drag.id) drag = null;
   };
-  canvas.addEventListener('pointerdown', onDown);
-  canvas.addEventListener('pointermove', onMove);
-  canvas.addEventListener('pointerup', onUp);
-  canvas.addEventListener('pointercancel', onUp);
+  if (orbit) {
+    canvas.addEventListener('pointerdown', onDown);
+    canvas.addEventListener('pointermove', onMove);
+    canvas.addEventListener('pointerup', onUp);
+    canvas.addEventListener('pointercancel', onUp);
+  }
 
   // Each label goes where its point projects, in CSS pixels over the canvas.
   const clip = new Float32Array(4);

@@ -428,15 +428,17 @@ function unitTuple(q: readonly number[]): QuatTuple | undefined {
 }
 
 /**
- * A rotation quaternion [x, y, z, w] (the site's order), `x,y,z,w` in the URL with 6 decimals.
+ * A rotation quaternion [x, y, z, w] (the site's order), `x,y,z,w` in the URL with 6 decimals
+ * (or `decimals`, for a state that must come back to within less than 1e-6).
  * Read values are normalized (a 'normalized' notice unless |q| was within 1e-5 of 1); the zero
  * quaternion is invalid. The sign is kept (q and −q stay distinct in the URL).
  */
-export function quaternion(options: { default: QuatTuple }): Field<QuatTuple> {
+export function quaternion(options: { default: QuatTuple; decimals?: number }): Field<QuatTuple> {
   checkDefault(isFiniteTuple(options.default, 4), 'quaternion', options.default);
   const fallback = unitTuple(options.default);
   if (!fallback) throw new RangeError('quaternion: the default must not be the zero quaternion.');
-  const format = (q: QuatTuple) => q.map((c) => formatDecimal(c, QUAT_DECIMALS)).join(',');
+  const decimals = options.decimals ?? QUAT_DECIMALS;
+  const format = (q: QuatTuple) => q.map((c) => formatDecimal(c, decimals)).join(',');
   const expected = {
     pt: 'quatro números x,y,z,w separados por vírgulas',
     en: 'four comma-separated numbers x,y,z,w',

@@ -2,6 +2,7 @@
 export * from './mesh';
 export { createCube } from './cube';
 export { createAirplane } from './airplane';
+export { OBJ_MAX_BYTES, OBJ_MAX_TRIANGLES, parseObj, type ObjProblem, type ObjResult } from './obj';
 export {
   createArrow,
   createAxes,

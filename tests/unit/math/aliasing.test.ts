@@ -22,6 +22,8 @@ const matrix = () =>
 const rotationMatrix = () =>
   unitQuat().map((r) => math.mat3FromQuat(new Float64Array(9), r) as Float64Array);
 const complexArb = () => fc.tuple(finite(10), finite(10)).map((z) => Float64Array.from(z));
+const unitVector = () =>
+  unitQuat().map((r) => r.subarray(0, 3).map((c, _, v) => c / Math.hypot(...v)));
 const path = () => fc.constantFrom('shortest', 'direct');
 
 /* eslint-disable @typescript-eslint/no-explicit-any -- the table calls each function generically */
@@ -190,6 +192,24 @@ const cases: Case[] = [
       unitQuat().map((r) => r.subarray(0, 3).map((c, _, v) => c / Math.hypot(...v))),
     ),
     call: f(math.constrainToAxis),
+  },
+  {
+    name: 'arcballOrientation',
+    outSize: 4,
+    inputs: fc.tuple(unitQuat(), unitQuat(), vec3Arb(1), vec3Arb(1)),
+    call: f(math.arcballOrientation),
+  },
+  {
+    name: 'arcPoint',
+    outSize: 3,
+    inputs: fc.tuple(unitVector(), unitVector(), t()),
+    call: f(math.arcPoint),
+  },
+  {
+    name: 'constraintArcPoint',
+    outSize: 3,
+    inputs: fc.tuple(unitVector(), t()),
+    call: f(math.constraintArcPoint),
   },
 ];
 /* eslint-enable @typescript-eslint/no-explicit-any */

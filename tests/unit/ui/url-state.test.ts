@@ -369,6 +369,14 @@ describe('quaternion URL form', () => {
       RUNS,
     );
   });
+
+  it('writes more decimals when asked, and reads them back to within them', () => {
+    const q = defineState({ q: quaternion({ default: [0, 0, 0, 1], decimals: 9 }) });
+    const value = [0.1234567891234, -0.2, 0.3, Math.sqrt(1 - 0.1234567891234 ** 2 - 0.13)] as const;
+    expect(q.serialize({ q: value }).split(',')[0]).toBe('q=0.123456789');
+    const back = q.parse(q.serialize({ q: value })).values.q;
+    back.forEach((c, i) => expect(Math.abs(c - value[i]!)).toBeLessThan(1e-9));
+  });
 });
 
 describe('never throws, never NaN', () => {
