@@ -112,6 +112,15 @@ export const slides: readonly Slide[] = [
       en: 'The 12 axis sequences, each intrinsic or extrinsic: 24 conventions, and why intrinsic XYZ is extrinsic zyx backwards.',
     },
   },
+  {
+    slug: 'arcball',
+    part: 'quaternions',
+    title: { pt: 'Quatérnios como rotações?', en: 'Quaternions as rotations?' },
+    summary: {
+      pt: 'O arcball de Shoemake: uma esfera em volta do objeto que você arrasta para girá-lo, q = p₁ p₀*, com o dobro do arco; livre ou preso a um eixo.',
+      en: 'Shoemake’s arcball: a sphere around the object that you drag to turn it, q = p₁ p₀*, by twice the arc; free or held to one axis.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

@@ -1,0 +1,788 @@
+/**
+ * The arcball demo, shared by slide 23 ("Quatérnios como rotações?") and the playground page: a
+ * model inside Shoemake's ball; dragging on the ball turns it by q = p1 p0*, freely or about one
+ * axis of the camera's, the object's or the world's frame; the orientation read as a quaternion,
+ * as axis–angle and as Euler angles in any of the 24 conventions (whose sliders are there to try,
+ * and to feel why they are a poor way to turn things). The model is the lettered cube, the
+ * airplane, or the student's own OBJ file.
+ */
+import type { ReadonlyQuat } from 'gl-matrix';
+import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import {
+  createAirplane,
+  createAxes,
+  createAxisLines,
+  createCube,
+  OBJ_MAX_BYTES,
+  OBJ_MAX_TRIANGLES,
+  parseObj,
+  type Mesh,
+  type ObjProblem,
+} from '../../gl/geometry';
+import { MeshRenderer } from '../../gl/renderer';
+import {
+  axisAngleFromQuat,
+  conjugate,
+  EULER_SEQUENCES,
+  eulerFromQuat,
+  gimbalLockDistance,
+  isIntrinsic,
+  isProperEuler,
+  quatFromEuler,
+  quatFromMat3,
+  rotateVec3,
+  type EulerSequence,
+} from '../../math';
+import { ArcballControl, FINE_KEY_STEP, KEY_STEP, type Ball } from '../../ui/arcball-control';
+import { ArcballOverlay, axisName } from '../../ui/arcball-overlay';
+import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/dom';
+import { formatAngle, formatNumber } from '../../ui/format';
+import { heading, legend, paragraph } from '../../ui/localized';
+import { onPreferencesChange } from '../../ui/preferences';
+import type { Demo, DemoContext } from '../../ui/shell';
+import { createStage } from '../../ui/stage';
+import { t, type Bilingual } from '../../ui/strings';
+import { choice, defineState, quaternion, type QuatTuple } from '../../ui/url-state';
+import { AngleSlider } from '../../ui/widgets/angle-slider';
+import { Choice } from '../../ui/widgets/controls';
+import { RadioButtons } from '../../ui/widgets/radio-buttons';
+import { QuaternionReadout } from '../../ui/widgets/readouts';
+
+const deg = (d: number) => (d * Math.PI) / 180;
+
+const MODELS = ['cube', 'airplane', 'obj'] as const;
+type Model = (typeof MODELS)[number];
+const FRAMES = ['none', 'camera', 'body', 'world'] as const;
+type Frame = (typeof FRAMES)[number];
+
+export const STATE = defineState({
+  // 9 decimals: a copied link gives back the orientation to about 1e-9.
+  q: quaternion({ default: [0, 0, 0, 1], decimals: 9 }),
+  model: choice(MODELS, 'cube'),
+  axes: choice(FRAMES, 'none'),
+  seq: choice(EULER_SEQUENCES, 'ZYX'),
+});
+
+/** The camera: fixed, looking down a little at the model, so the world's axes sit at a slant. */
+const CAMERA = { azimuth: deg(40), elevation: deg(20), distance: 8, target: [0, 0, 0] as const };
+/** lookAtPerspective's vertical field of view (the stage's). */
+const FIELD_OF_VIEW = Math.PI / 5;
+/** The ball's radius, as a fraction of half the view's smaller side. */
+const BALL_FRACTION = 0.88;
+/** The model's bounding sphere, as a fraction of the ball (a little room to see the ball around it). */
+const MODEL_FRACTION = 0.8;
+
+const FRAME_TEXT: Record<Frame, Bilingual> = {
+  none: { pt: 'Livre', en: 'Free' },
+  camera: { pt: 'Eixos da câmera (Shift)', en: 'Camera axes (Shift)' },
+  body: { pt: 'Eixos do objeto (Ctrl)', en: 'Object axes (Ctrl)' },
+  world: { pt: 'Eixos do mundo (Alt)', en: 'World axes (Alt)' },
+};
+
+const FRAME_NAME: Record<Exclude<Frame, 'none'>, Bilingual> = {
+  camera: { pt: 'da câmera', en: 'camera' },
+  body: { pt: 'do objeto', en: 'object' },
+  world: { pt: 'do mundo', en: 'world' },
+};
+
+/** The camera's rotation from view coordinates (x right, y up, z toward the viewer) to world. */
+function viewToWorldOf(azimuth: number, elevation: number): Float64Array {
+  // lookAt with Z up: back = toward the eye, right = up × back, up' = back × right.
+  const back = [
+    Math.cos(elevation) * Math.cos(azimuth),
+    Math.cos(elevation) * Math.sin(azimuth),
+    Math.sin(elevation),
+  ];
+  const right = [-Math.sin(azimuth), Math.cos(azimuth), 0];
+  const up = [
+    (back[1] as number) * (right[2] as number) - (back[2] as number) * (right[1] as number),
+    (back[2] as number) * (right[0] as number) - (back[0] as number) * (right[2] as number),
+    (back[0] as number) * (right[1] as number) - (back[1] as number) * (right[0] as number),
+  ];
+  return quatFromMat3(new Float64Array(4), [...right, ...up, ...back]) as Float64Array;
+}
+
+/** How far the mesh reaches from its origin (the point it turns about). */
+function reach(mesh: Mesh): number {
+  let most = 0;
+  for (let i = 0; i < mesh.positions.length; i += 3)
+    most = Math.max(
+      most,
+      Math.hypot(
+        mesh.positions[i] as number,
+        mesh.positions[i + 1] as number,
+        mesh.positions[i + 2] as number,
+      ),
+    );
+  return most || 1;
+}
+
+/** A problem with the student's file, said in both languages with its line number. */
+function objMessage(problem: ObjProblem): Bilingual {
+  switch (problem.kind) {
+    case 'statement':
+      return {
+        pt: `Linha ${problem.line}: “${problem.text}” não é uma instrução OBJ (esperava v, vn, vt, f, …).`,
+        en: `Line ${problem.line}: “${problem.text}” is not an OBJ statement (expected v, vn, vt, f, …).`,
+      };
+    case 'numbers':
+      return {
+        pt: `Linha ${problem.line}: “${problem.text}” não tem os números certos (um vértice é v x y z, com ponto decimal).`,
+        en: `Line ${problem.line}: “${problem.text}” does not have the right numbers (a vertex is v x y z, with a decimal point).`,
+      };
+    case 'corner':
+      return {
+        pt: `Linha ${problem.line}: o canto de face “${problem.text}” não é v, v/vt, v//vn nem v/vt/vn com índices inteiros.`,
+        en: `Line ${problem.line}: the face corner “${problem.text}” is not v, v/vt, v//vn or v/vt/vn with whole indices.`,
+      };
+    case 'index':
+      return {
+        pt: `Linha ${problem.line}: a face usa o índice ${problem.index} de ${problem.what}, mas até ali há ${problem.count} (os índices começam em 1, ou contam para trás a partir de −1).`,
+        en: `Line ${problem.line}: the face uses ${problem.what} index ${problem.index}, but there are ${problem.count} so far (indices start at 1, or count back from −1).`,
+      };
+    case 'face':
+      return {
+        pt: `Linha ${problem.line}: uma face precisa de pelo menos três cantos (“${problem.text}”).`,
+        en: `Line ${problem.line}: a face needs at least three corners (“${problem.text}”).`,
+      };
+    case 'triangles':
+      return {
+        pt: `Linha ${problem.line}: o modelo passa de ${problem.limit.toLocaleString('pt-BR')} triângulos; simplifique-o (por exemplo com o Decimate do Blender).`,
+        en: `Line ${problem.line}: the model goes past ${problem.limit.toLocaleString('en-US')} triangles; simplify it (Blender’s Decimate, for one).`,
+      };
+    case 'empty':
+      return {
+        pt: 'O arquivo não tem nenhuma face (linhas f) para desenhar.',
+        en: 'The file has no faces (f lines) to draw.',
+      };
+    case 'extent':
+      return {
+        pt: 'Os vértices das faces não têm tamanho (estão todos num ponto) ou têm coordenadas grandes demais.',
+        en: 'The faces’ vertices have no size (they are all at one point) or have coordinates too large.',
+      };
+  }
+}
+
+/** A file name as the page shows it: printable and not too long. */
+function shownName(name: string): string {
+  const chars = Array.from(name.replace(/[\p{Cc}]/gu, ''));
+  return chars.length > 40 ? `${chars.slice(0, 39).join('')}…` : chars.join('');
+}
+
+export interface ArcballDemoOptions {
+  /** The playground shows the demo at full size and links back to the slide instead. */
+  readonly page: 'slide' | 'playground';
+}
+
+export function createArcballDemo(context: DemoContext, options: ArcballDemoOptions): Demo {
+  const url = bindUrlState(STATE, context);
+  const values = url.values;
+  const cleanups: (() => void)[] = [];
+  const listen = (fn: () => void) => cleanups.push(onPreferencesChange(fn));
+  context.stage.closest('.demo')?.classList.add('arcball-demo');
+
+  const orientation = Float64Array.from(values.q);
+  const viewToWorld = viewToWorldOf(CAMERA.azimuth, CAMERA.elevation);
+  const worldToView = conjugate(new Float64Array(4), viewToWorld);
+  const worldAxesInView = [0, 1, 2].map((i) =>
+    rotateVec3(new Float64Array(3), worldToView, [
+      i === 0 ? 1 : 0,
+      i === 1 ? 1 : 0,
+      i === 2 ? 1 : 0,
+    ]),
+  ) as [Float64Array, Float64Array, Float64Array];
+
+  // ——— The student's OBJ model ———
+  let objMesh: Mesh | null = null;
+  let objName = '';
+  /** The link asked for the student's file, which a link cannot carry: say so, show the cube. */
+  const objLost = values.model === 'obj';
+  if (objLost) values.model = 'cube';
+
+  // ——— The 3D view ———
+  let renderer: MeshRenderer | undefined;
+  let gl: WebGL2RenderingContext | undefined;
+  const meshes: Partial<Record<Model, { gpu: GpuMesh; reach: number }>> = {};
+  let bodyAxes: GpuMesh | undefined;
+  let worldAxes: GpuMesh | undefined;
+  const cube = createCube(1);
+  const airplane = createAirplane();
+  const uploadObj = () => {
+    meshes.obj?.gpu.dispose();
+    delete meshes.obj;
+    if (gl && objMesh) meshes.obj = { gpu: createGpuMesh(gl, objMesh), reach: reach(objMesh) };
+  };
+
+  const overlay = new ArcballOverlay();
+  let ball: Ball = { cx: 0, cy: 0, r: 1 };
+  const stage = createStage(
+    context.stage,
+    {
+      pt: 'Um modelo dentro de uma esfera de rotação (arcball). Arraste sobre a esfera para girá-lo; com o foco aqui, as setas giram 5° (1° com Shift), Q e E giram no plano da tela e R recomeça.',
+      en: 'A model inside a rotation sphere (arcball). Drag on the sphere to turn it; with focus here, the arrow keys turn it by 5° (1° with Shift), Q and E turn it in the screen’s plane and R resets.',
+    },
+    {
+      setup(context) {
+        gl = context;
+        renderer = new MeshRenderer(context);
+        meshes.cube = { gpu: createGpuMesh(context, cube), reach: reach(cube) };
+        meshes.airplane = { gpu: createGpuMesh(context, airplane), reach: reach(airplane) };
+        uploadObj();
+        bodyAxes = createGpuMesh(context, createAxes(1));
+        worldAxes = createGpuMesh(context, createAxisLines(1));
+      },
+      draw(context, _frame, viewProjection) {
+        context.clearColor(0.97, 0.965, 0.95, 1);
+        context.clear(context.COLOR_BUFFER_BIT | context.DEPTH_BUFFER_BIT);
+        measure();
+        const model = meshes[values.model] ?? meshes.cube;
+        if (!renderer || !model || !bodyAxes || !worldAxes || !stage) return;
+        // The model's bounding sphere fills MODEL_FRACTION of the ball, whatever the view's shape.
+        const halfHeight = stage.canvas.clientHeight / 2 || 1;
+        const radius =
+          MODEL_FRACTION * (ball.r / halfHeight) * CAMERA.distance * Math.tan(FIELD_OF_VIEW / 2);
+        const view = control?.view();
+        renderer.begin(viewProjection);
+        // A student's file may wind its faces either way: draw both sides.
+        if (values.model === 'obj') context.disable(context.CULL_FACE);
+        renderer.draw(model.gpu, orientation, CAMERA.target, radius / model.reach);
+        context.enable(context.CULL_FACE);
+        if (view?.frame === 'body')
+          renderer.draw(bodyAxes, orientation, CAMERA.target, 1.3 * radius);
+        if (view?.frame === 'world') {
+          renderer.begin(viewProjection, { ambient: 0.6 });
+          renderer.draw(worldAxes, [0, 0, 0, 1], CAMERA.target, 1.25 * radius);
+        }
+        if (view)
+          overlay.render({
+            ball,
+            width: stage.canvas.offsetWidth,
+            height: stage.canvas.offsetHeight,
+            view,
+            worldAxes: worldAxesInView,
+            dragLabel: view.from && view.to ? dragText(view.from, view.to) : '',
+          });
+      },
+      teardown() {
+        renderer?.dispose();
+        for (const model of Object.values(meshes)) model.gpu.dispose();
+        bodyAxes?.dispose();
+        worldAxes?.dispose();
+        gl = undefined;
+      },
+    },
+    { ...CAMERA, target: [...CAMERA.target] },
+    {
+      orbit: false,
+      hint: {
+        pt: 'Arraste sobre a esfera para girar o modelo. Segure Shift, Ctrl ou Alt para girar só em torno de um eixo da câmera, do objeto ou do mundo.',
+        en: 'Drag on the sphere to turn the model. Hold Shift, Ctrl or Alt to turn only about one axis of the camera, the object or the world.',
+      },
+    },
+  );
+  const canvas = stage?.canvas;
+  const frameElement = canvas?.parentElement;
+  frameElement?.append(overlay.element);
+  frameElement?.classList.add('arcball-frame');
+  if (canvas) {
+    // A widget that takes keys: "application" tells screen readers to pass them through.
+    canvas.setAttribute('role', 'application');
+    canvas.dataset.camera = Array.from(viewToWorld).join(',');
+  }
+
+  /** The ball on the canvas, in CSS pixels from its border-box corner; published for tests. */
+  function measure(): void {
+    if (!canvas) return;
+    const width = canvas.clientWidth,
+      height = canvas.clientHeight;
+    const next = {
+      cx: canvas.clientLeft + width / 2,
+      cy: canvas.clientTop + height / 2,
+      r: (BALL_FRACTION * Math.min(width, height)) / 2 || 1,
+    };
+    if (next.cx === ball.cx && next.cy === ball.cy && next.r === ball.r) return;
+    ball = next;
+    canvas.dataset.ballCx = String(ball.cx);
+    canvas.dataset.ballCy = String(ball.cy);
+    canvas.dataset.ballR = String(ball.r);
+  }
+  measure();
+
+  /** "arc 30.0° → turn 60.0°": a drag of arc θ turns the model by 2θ. */
+  function dragText(from: ArrayLike<number>, to: ArrayLike<number>): string {
+    const cos =
+      (from[0] as number) * (to[0] as number) +
+      (from[1] as number) * (to[1] as number) +
+      (from[2] as number) * (to[2] as number);
+    const arc = Math.acos(Math.min(1, Math.max(-1, cos)));
+    return t(
+      { pt: 'arco {arc} → giro {turn}', en: 'arc {arc} → turn {turn}' },
+      { arc: formatAngle(arc), turn: formatAngle(2 * arc) },
+    );
+  }
+
+  // ——— Orientation: every change goes through here ———
+  const field = STATE.schema.q;
+  /** Where the orientation goes, rounded as the URL keeps it, so a copied link shows the same. */
+  function setOrientation(q: ReadonlyQuat, speak: boolean): void {
+    const decoded = field.decode(field.encode(Array.from(q) as unknown as QuatTuple), 'q');
+    const settled = decoded.ok ? decoded.value : field.default;
+    orientation.set(settled);
+    values.q = settled;
+    url.save();
+    render(speak);
+    stage?.requestRender();
+  }
+
+  const control = canvas
+    ? new ArcballControl({
+        element: canvas,
+        ball: () => ball,
+        viewToWorld: () => viewToWorld,
+        orientation: () => orientation,
+        constraint: () => values.axes,
+        onChange: (q, phase) => {
+          setOrientation(q, phase !== 'drag');
+          if (phase !== 'drag') publishConstraint();
+        },
+        onReset: reset,
+        onView: () => {
+          publishConstraint();
+          stage?.requestRender();
+        },
+      })
+    : null;
+  /** The frame and axis of the drag under way, or of the last one: `world:z`, or '' when free. */
+  let lastConstraint = '';
+  function publishConstraint(): void {
+    const drag = control?.dragConstraint;
+    if (drag) lastConstraint = drag.axis === null ? '' : `${drag.frame}:${'xyz'[drag.axis]}`;
+    if (canvas) canvas.dataset.constraint = lastConstraint;
+  }
+
+  function reset(): void {
+    setOrientation([0, 0, 0, 1], true);
+  }
+
+  // ——— Under the view: the model, and the student's own file ———
+  const models = new RadioButtons<Model>(
+    { pt: 'Modelo', en: 'Model' },
+    [
+      {
+        label: { pt: 'dentro da esfera', en: 'inside the sphere' },
+        options: [
+          { value: 'cube', label: { pt: 'Cubo', en: 'Cube' } },
+          { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
+          { value: 'obj', label: { pt: 'Seu arquivo OBJ', en: 'Your OBJ file' } },
+        ],
+      },
+    ],
+    values.model,
+    (model) => {
+      values.model = model;
+      url.save();
+      stage?.requestRender();
+    },
+  );
+  models.element.classList.add('model-choice');
+  const objRadio = models.element.querySelector<HTMLInputElement>('input[value="obj"]');
+  if (objRadio) objRadio.disabled = true;
+  const fileInput = h('input', {
+    type: 'file',
+    accept: '.obj,model/obj,text/plain',
+    className: 'visually-hidden file-input',
+  });
+  const fileText = h('span', {});
+  const fileButton = h('label', { className: 'file-button' }, fileInput, fileText);
+  const status = h('p', { className: 'obj-status', 'aria-live': 'polite' });
+  let statusText: Bilingual | null = objLost
+    ? {
+        pt: 'Este link mostrava um arquivo OBJ, e arquivos não viajam em links: abra-o de novo (por enquanto, o cubo).',
+        en: 'This link showed an OBJ file, and files do not travel in links: open it again (the cube, meanwhile).',
+      }
+    : null;
+  let statusBad = objLost;
+  const renderStatus = () => {
+    fileText.textContent = t({ pt: 'Abrir arquivo OBJ…', en: 'Open an OBJ file…' });
+    status.textContent = statusText
+      ? t(statusText)
+      : t({
+          pt: `Ou solte um arquivo .obj sobre a figura (até 10 MB e ${OBJ_MAX_TRIANGLES / 1000} mil triângulos).`,
+          en: `Or drop an .obj file on the picture (up to 10 MB and ${OBJ_MAX_TRIANGLES.toLocaleString('en-US')} triangles).`,
+        });
+    status.classList.toggle('bad', statusBad);
+  };
+  const say = (text: Bilingual, bad: boolean) => {
+    statusText = text;
+    statusBad = bad;
+    renderStatus();
+  };
+  renderStatus();
+  listen(renderStatus);
+
+  let loading = 0;
+  async function load(file: File): Promise<void> {
+    const ticket = ++loading;
+    const name = shownName(file.name);
+    if (file.size > OBJ_MAX_BYTES) {
+      const size = file.size / (1024 * 1024);
+      say(
+        {
+          pt: `“${name}” tem ${formatNumber(size, 1, 'pt')} MB; o limite é 10 MB. Simplifique o modelo e tente de novo.`,
+          en: `“${name}” is ${formatNumber(size, 1, 'en')} MB; the limit is 10 MB. Simplify the model and try again.`,
+        },
+        true,
+      );
+      return;
+    }
+    say({ pt: `Lendo “${name}”…`, en: `Reading “${name}”…` }, false);
+    let text: string;
+    try {
+      text = await file.text();
+    } catch {
+      if (ticket === loading)
+        say(
+          {
+            pt: `Não foi possível ler “${name}”.`,
+            en: `Could not read “${name}”.`,
+          },
+          true,
+        );
+      return;
+    }
+    if (ticket !== loading) return;
+    const result = parseObj(text);
+    if (!result.ok) {
+      const message = objMessage(result.problem);
+      say(
+        { pt: `“${name}” recusado. ${message.pt}`, en: `“${name}” refused. ${message.en}` },
+        true,
+      );
+      return;
+    }
+    objMesh = result.mesh;
+    objName = name;
+    uploadObj();
+    if (objRadio) objRadio.disabled = false;
+    models.set('obj');
+    values.model = 'obj';
+    url.save();
+    const triangles = result.triangles;
+    say(
+      {
+        pt: `“${objName}”: ${triangles.toLocaleString('pt-BR')} triângulos, ${result.vertices.toLocaleString('pt-BR')} vértices, centrado e ajustado à esfera.`,
+        en: `“${objName}”: ${triangles.toLocaleString('en-US')} triangles, ${result.vertices.toLocaleString('en-US')} vertices, centred and fitted to the sphere.`,
+      },
+      false,
+    );
+    stage?.requestRender();
+  }
+  const onFile = () => {
+    const file = fileInput.files?.[0];
+    if (file) void load(file);
+    fileInput.value = '';
+  };
+  fileInput.addEventListener('change', onFile);
+
+  // Dropping a file on the view (or anywhere near it) loads it; elsewhere it must not open the
+  // file in the tab, which would leave the lesson.
+  const hasFiles = (event: DragEvent) => event.dataTransfer?.types.includes('Files') ?? false;
+  const onDragOver = (event: DragEvent) => {
+    if (!hasFiles(event)) return;
+    event.preventDefault();
+    if (event.dataTransfer) event.dataTransfer.dropEffect = 'copy';
+    frameElement?.classList.add('dropping');
+  };
+  const onDragLeave = (event: DragEvent) => {
+    if (event.relatedTarget instanceof Node && context.stage.contains(event.relatedTarget)) return;
+    frameElement?.classList.remove('dropping');
+  };
+  const onDrop = (event: DragEvent) => {
+    if (!hasFiles(event)) return;
+    event.preventDefault();
+    frameElement?.classList.remove('dropping');
+    const file = event.dataTransfer?.files[0];
+    if (file) void load(file);
+  };
+  const onWindowDrag = (event: DragEvent) => {
+    if (hasFiles(event)) event.preventDefault();
+  };
+  context.stage.addEventListener('dragover', onDragOver);
+  context.stage.addEventListener('dragleave', onDragLeave);
+  context.stage.addEventListener('drop', onDrop);
+  window.addEventListener('dragover', onWindowDrag);
+  window.addEventListener('drop', onWindowDrag);
+  cleanups.push(() => {
+    context.stage.removeEventListener('dragover', onDragOver);
+    context.stage.removeEventListener('dragleave', onDragLeave);
+    context.stage.removeEventListener('drop', onDrop);
+    window.removeEventListener('dragover', onWindowDrag);
+    window.removeEventListener('drop', onWindowDrag);
+    fileInput.removeEventListener('change', onFile);
+  });
+  context.stage.append(h('div', { className: 'model-row' }, models.element, fileButton), status);
+
+  // ——— Controls: the constraint, turns by buttons, Euler angles ———
+  const frames = new RadioButtons<Frame>(
+    { pt: 'Restringir a um eixo', en: 'Constrain to an axis' },
+    [
+      {
+        label: {
+          pt: 'o eixo mais próximo do início do arrasto',
+          en: 'the axis nearest where the drag starts',
+        },
+        options: FRAMES.map((frame) => ({ value: frame, label: FRAME_TEXT[frame] })),
+      },
+    ],
+    values.axes,
+    (frame) => {
+      values.axes = frame;
+      url.save();
+      render(false);
+      stage?.requestRender();
+    },
+  );
+
+  const turnButton = (
+    text: string,
+    label: Bilingual,
+    axis: 0 | 1 | 2,
+    sign: 1 | -1,
+  ): HTMLButtonElement => {
+    const button = h('button', { type: 'button', className: 'turn-button' }, text);
+    const render = () => {
+      const words = t(label);
+      button.setAttribute('aria-label', words);
+      button.title = words;
+    };
+    render();
+    listen(render);
+    button.addEventListener('click', (event) =>
+      control?.turn(axis, sign * (event.shiftKey ? FINE_KEY_STEP : KEY_STEP)),
+    );
+    return button;
+  };
+  const turns = h(
+    'div',
+    { className: 'turn-pad' },
+    turnButton('←', { pt: 'Girar 5° para a esquerda', en: 'Turn 5° to the left' }, 1, -1),
+    turnButton('→', { pt: 'Girar 5° para a direita', en: 'Turn 5° to the right' }, 1, 1),
+    turnButton('↑', { pt: 'Girar 5° para cima', en: 'Turn 5° upward' }, 0, -1),
+    turnButton('↓', { pt: 'Girar 5° para baixo', en: 'Turn 5° downward' }, 0, 1),
+    turnButton(
+      '⟲',
+      { pt: 'Girar 5° no sentido anti-horário (Q)', en: 'Turn 5° counterclockwise (Q)' },
+      2,
+      1,
+    ),
+    turnButton('⟳', { pt: 'Girar 5° no sentido horário (E)', en: 'Turn 5° clockwise (E)' }, 2, -1),
+  );
+  const resetButton = h('button', { type: 'button', className: 'reset-button' });
+  const renderReset = () => (resetButton.textContent = t({ pt: 'Recomeçar (R)', en: 'Reset (R)' }));
+  renderReset();
+  listen(renderReset);
+  resetButton.addEventListener('click', reset);
+
+  const sequence = new Choice<EulerSequence>(
+    { pt: 'Convenção', en: 'Convention' },
+    EULER_SEQUENCES.map((seq) => ({
+      value: seq,
+      label: {
+        pt: `${seq} (${isIntrinsic(seq) ? 'intrínseca' : 'extrínseca'})`,
+        en: `${seq} (${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'})`,
+      },
+    })),
+    values.seq,
+    (seq) => {
+      values.seq = seq;
+      url.save();
+      buildSliders();
+      render(false);
+    },
+  );
+  const angles = new Float64Array(3);
+  const next = new Float64Array(4);
+  let sliders: AngleSlider[] = [];
+  const sliderBox = h('div', { className: 'euler-sliders' });
+  /** The three sliders of the convention: outer angles over a full turn, the middle one half. */
+  function buildSliders(): void {
+    for (const slider of sliders) slider.dispose();
+    const seq = values.seq;
+    const letters = seq.split('');
+    const proper = isProperEuler(seq);
+    eulerFromQuat(angles, orientation, seq);
+    sliders = [0, 1, 2].map(
+      (i) =>
+        new AngleSlider({
+          label: {
+            pt: `${'αβγ'[i] as string}: ${i + 1}º giro, em torno de ${letters[i] as string}`,
+            en: `${'αβγ'[i] as string}: turn ${i + 1}, about ${letters[i] as string}`,
+          },
+          axis: (letters[i] as string).toLowerCase() as 'x' | 'y' | 'z',
+          minRadians: i === 1 ? (proper ? 0 : -Math.PI / 2) : -Math.PI,
+          maxRadians: i === 1 ? (proper ? Math.PI : Math.PI / 2) : Math.PI,
+          valueRadians: angles[i] as number,
+          onInput: (radians) => {
+            sliders.forEach((slider, k) => (angles[k] = k === i ? radians : slider.radians));
+            setOrientation(quatFromEuler(next, angles, values.seq), true);
+          },
+        }),
+    );
+    sliderBox.replaceChildren(...sliders.map((s) => s.element));
+  }
+  buildSliders();
+  const lockNote = h('p', { className: 'lock-note', role: 'status' });
+
+  const playgroundLink = h('a', { className: 'page-link' });
+  const renderLink = () => {
+    const query = location.search;
+    if (options.page === 'slide') {
+      playgroundLink.href = `../../playground/${query}`;
+      playgroundLink.textContent = t({
+        pt: 'Abrir no playground, em tamanho grande ↗',
+        en: 'Open in the playground, at full size ↗',
+      });
+    } else {
+      playgroundLink.href = `../slides/arcball/${query}`;
+      playgroundLink.textContent = t({
+        pt: '← Voltar ao slide “Quatérnios como rotações?”',
+        en: '← Back to the slide “Quaternions as rotations?”',
+      });
+    }
+    if (context.embedded) {
+      playgroundLink.target = '_blank';
+      playgroundLink.rel = 'noopener';
+    }
+  };
+  renderLink();
+  listen(renderLink);
+  // The link carries the current state; refreshed when the reader goes for it.
+  playgroundLink.addEventListener('pointerenter', renderLink);
+  playgroundLink.addEventListener('focus', renderLink);
+
+  context.controls.append(
+    frames.element,
+    h(
+      'fieldset',
+      { className: 'turns' },
+      legend({ pt: 'Girar com botões', en: 'Turn with buttons' }),
+      h('div', { className: 'button-row' }, turns, resetButton),
+      paragraph(
+        {
+          pt: 'Com o foco na figura: setas giram 5° em torno dos eixos da tela (Shift: 1°), Q e E no plano da tela, R recomeça, Esc desfaz o arrasto em curso.',
+          en: 'With focus on the picture: the arrows turn 5° about the screen’s axes (Shift: 1°), Q and E in its plane, R resets, Esc undoes the drag under way.',
+        },
+        'key-help',
+      ),
+    ),
+    h(
+      'fieldset',
+      { className: 'euler' },
+      legend({
+        pt: 'Ângulos de Euler (experimente girar por eles)',
+        en: 'Euler angles (try turning with them)',
+      }),
+      sequence.element,
+      sliderBox,
+      lockNote,
+    ),
+    playgroundLink,
+  );
+
+  // ——— Readouts ———
+  const quaternionReadout = new QuaternionReadout(4);
+  const axisAngleLine = h('p', { className: 'readout-line axis-angle-line' });
+  const frameLine = h('p', { className: 'readout-line frame-line' });
+  context.readouts.append(
+    heading({ pt: 'A orientação', en: 'The orientation' }),
+    quaternionReadout.element,
+    axisAngleLine,
+    frameLine,
+  );
+
+  const axis = new Float64Array(3);
+  function render(speak: boolean): void {
+    quaternionReadout.set(orientation);
+    const angle = axisAngleFromQuat(axis, orientation);
+    axisAngleLine.textContent =
+      angle === 0
+        ? t({
+            pt: 'Eixo–ângulo: nenhuma rotação (θ = 0).',
+            en: 'Axis–angle: no rotation (θ = 0).',
+          })
+        : t(
+            {
+              pt: 'Eixo–ângulo: θ = {angle} em torno de a = ({x}; {y}; {z}).',
+              en: 'Axis–angle: θ = {angle} about a = ({x}, {y}, {z}).',
+            },
+            {
+              angle: formatAngle(angle),
+              x: formatNumber(axis[0] as number, 3),
+              y: formatNumber(axis[1] as number, 3),
+              z: formatNumber(axis[2] as number, 3),
+            },
+          );
+    frameLine.textContent =
+      values.axes === 'none'
+        ? t({
+            pt: 'Arrasto livre: o eixo é perpendicular ao arco arrastado.',
+            en: 'Free drag: the axis is perpendicular to the arc dragged.',
+          })
+        : t(
+            {
+              pt: 'Arrasto restrito aos eixos {frame}: {axes}; vale o mais próximo do ponto onde o arrasto começa.',
+              en: 'Drag constrained to the {frame} axes: {axes}; the one nearest where the drag starts is used.',
+            },
+            {
+              frame: t(FRAME_NAME[values.axes]),
+              axes: ([0, 1, 2] as const).map((i) => axisName(values.axes, i)).join(', '),
+            },
+          );
+    // The sliders follow the orientation (the reading of it in the chosen convention).
+    eulerFromQuat(angles, orientation, values.seq);
+    sliders.forEach((slider, i) => slider.set(angles[i] as number));
+    const lock = gimbalLockDistance(angles, values.seq);
+    const letters = values.seq.split('');
+    const beta = formatAngle(angles[1] as number);
+    lockNote.classList.toggle('bad', lock < 0.05);
+    lockNote.textContent =
+      lock < 1e-6
+        ? t(
+            {
+              pt: 'Gimbal lock: com β = {beta}, o 1º e o 3º giro são em torno do mesmo eixo. α e γ fazem a mesma coisa, e a leitura põe tudo em um deles.',
+              en: 'Gimbal lock: with β = {beta}, turns 1 and 3 are about the same axis. α and γ do the same thing, and the reading puts it all in one of them.',
+            },
+            { beta },
+          )
+        : lock < 0.05
+          ? t(
+              {
+                pt: 'Perto do gimbal lock (β = {beta}): pequenos giros da esfera fazem α e γ saltarem.',
+                en: 'Near gimbal lock (β = {beta}): small turns of the sphere make α and γ jump.',
+              },
+              { beta },
+            )
+          : t(
+              {
+                pt: 'Os giros em torno de {a} e {c} estão longe de se alinhar.',
+                en: 'The turns about {a} and {c} are far from lining up.',
+              },
+              { a: letters[0] as string, c: letters[2] as string },
+            );
+    if (canvas) canvas.dataset.quaternion = Array.from(orientation).join(',');
+    if (speak) context.announce(`${quaternionReadout.summary()}. ${axisAngleLine.textContent}`);
+  }
+  listen(() => render(false));
+  render(false);
+
+  return {
+    dispose() {
+      control?.dispose();
+      stage?.dispose();
+      for (const widget of [models, frames, sequence, quaternionReadout, ...sliders])
+        widget.dispose();
+      for (const cleanup of cleanups) cleanup();
+    },
+  };
+}
