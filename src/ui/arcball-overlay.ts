@@ -103,9 +103,10 @@ export class ArcballOverlay {
       );
       text.setAttribute('class', `constraint-label ${colour}${view.axis === i ? ' nearest' : ''}`);
       text.textContent = axisName(view.frame, i as AxisIndex);
-      // The letter stands just outside the ball, by the arc's first end (on the silhouette).
-      constraintArcPoint(this.point, axis, 0.08);
-      const [x, y] = at(this.point, 1.12).split(',');
+      // The letter sits on the arc's middle, its front-most point (the rim is where the
+      // object's axis arrows come out, and a letter there would name the wrong one).
+      constraintArcPoint(this.point, axis, 0.5);
+      const [x, y] = at(this.point).split(',');
       text.setAttribute('x', x ?? '0');
       text.setAttribute('y', y ?? '0');
     });

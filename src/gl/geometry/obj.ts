@@ -186,38 +186,20 @@ export function parseObj(text: string, maxTriangles = OBJ_MAX_TRIANGLES): ObjRes
           // `1/` names a texture coordinate and gives none.
           if (vtText === '' && vnText === undefined)
             return fail({ kind: 'corner', line: lineNumber, text: excerpt(corner) });
-          const v = resolve(Number(vText), vertexCount);
-          if (v < 0)
-            return fail({
-              kind: 'index',
-              line: lineNumber,
-              index: Number(vText),
-              what: 'v',
-              count: vertexCount,
-            });
-          if (vtText) {
-            if (resolve(Number(vtText), textureCount) < 0)
-              return fail({
-                kind: 'index',
-                line: lineNumber,
-                index: Number(vtText),
-                what: 'vt',
-                count: textureCount,
-              });
+          // Each index given must point at something read before this line.
+          const references = [
+            ['v', vText, vertexCount],
+            ['vt', vtText, textureCount],
+            ['vn', vnText, normalCount],
+          ] as const;
+          const resolved = [-1, -1, -1];
+          for (const [k, [what, text, count]] of references.entries()) {
+            if (text === undefined || text === '') continue;
+            resolved[k] = resolve(Number(text), count);
+            if ((resolved[k] as number) < 0)
+              return fail({ kind: 'index', line: lineNumber, index: Number(text), what, count });
           }
-          let vn = -1;
-          if (vnText !== undefined) {
-            vn = resolve(Number(vnText), normalCount);
-            if (vn < 0)
-              return fail({
-                kind: 'index',
-                line: lineNumber,
-                index: Number(vnText),
-                what: 'vn',
-                count: normalCount,
-              });
-          }
-          face.push({ v, vn });
+          face.push({ v: resolved[0] as number, vn: resolved[2] as number });
         }
         if (triangles + face.length - 2 > maxTriangles)
           return fail({ kind: 'triangles', line: lineNumber, limit: maxTriangles });
