@@ -198,7 +198,10 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   let objName = '';
   /** The link asked for the student's file, which a link cannot carry: say so, show the cube. */
   const objLost = values.model === 'obj';
-  if (objLost) values.model = 'cube';
+  if (objLost) {
+    values.model = 'cube';
+    url.save();
+  }
 
   // ——— The 3D view ———
   let renderer: MeshRenderer | undefined;
@@ -208,8 +211,9 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   let worldAxes: GpuMesh | undefined;
   const cube = createCube(1);
   const airplane = createAirplane();
-  const uploadObj = () => {
-    meshes.obj?.gpu.dispose();
+  /** Puts the student's mesh on the GPU; `replace` frees the one there (not after a context loss). */
+  const uploadObj = (replace: boolean) => {
+    if (replace) meshes.obj?.gpu.dispose();
     delete meshes.obj;
     if (gl && objMesh) meshes.obj = { gpu: createGpuMesh(gl, objMesh), reach: reach(objMesh) };
   };
@@ -228,7 +232,8 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
         renderer = new MeshRenderer(context);
         meshes.cube = { gpu: createGpuMesh(context, cube), reach: reach(cube) };
         meshes.airplane = { gpu: createGpuMesh(context, airplane), reach: reach(airplane) };
-        uploadObj();
+        // After a context loss every old GL object is gone: nothing to free, all to make again.
+        uploadObj(false);
         bodyAxes = createGpuMesh(context, createAxes(1));
         worldAxes = createGpuMesh(context, createAxisLines(1));
       },
@@ -243,7 +248,9 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
         const radius =
           MODEL_FRACTION * (ball.r / halfHeight) * CAMERA.distance * Math.tan(FIELD_OF_VIEW / 2);
         const view = control?.view();
-        renderer.begin(viewProjection);
+        // A little more ambient light than the lesson's default: the model turns every way, and
+        // the faces turned from the light must stay readable.
+        renderer.begin(viewProjection, { ambient: 0.52 });
         // A student's file may wind its faces either way: draw both sides.
         if (values.model === 'obj') context.disable(context.CULL_FACE);
         renderer.draw(model.gpu, orientation, CAMERA.target, radius / model.reach);
@@ -463,7 +470,7 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
     }
     objMesh = result.mesh;
     objName = name;
-    uploadObj();
+    uploadObj(true);
     if (objRadio) objRadio.disabled = false;
     models.set('obj');
     values.model = 'obj';
