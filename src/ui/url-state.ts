@@ -487,7 +487,8 @@ function unitTuple(q: readonly number[]): QuatTuple | undefined {
 }
 
 /**
- * A rotation quaternion [x, y, z, w] (the site's order), `x,y,z,w` in the URL with 6 decimals.
+ * A rotation quaternion [x, y, z, w] (the site's order), `x,y,z,w` in the URL with 6 decimals
+ * (or `decimals`, for a state that must come back to within less than 1e-6).
  * Read values are normalized (a 'normalized' notice unless |q| was within 1e-5 of 1); the zero
  * quaternion is invalid. The sign is kept (q and −q stay distinct in the URL).
  *
@@ -497,6 +498,7 @@ function unitTuple(q: readonly number[]): QuatTuple | undefined {
 export function quaternion(options: {
   default: QuatTuple;
   unit?: boolean;
+  decimals?: number;
   min?: number;
   max?: number;
 }): Field<QuatTuple> {
@@ -504,7 +506,8 @@ export function quaternion(options: {
   if (options.unit === false) return anyQuaternion(options);
   const fallback = unitTuple(options.default);
   if (!fallback) throw new RangeError('quaternion: the default must not be the zero quaternion.');
-  const format = (q: QuatTuple) => q.map((c) => formatDecimal(c, QUAT_DECIMALS)).join(',');
+  const decimals = options.decimals ?? QUAT_DECIMALS;
+  const format = (q: QuatTuple) => q.map((c) => formatDecimal(c, decimals)).join(',');
   const expected = {
     pt: 'quatro números x,y,z,w separados por vírgulas',
     en: 'four comma-separated numbers x,y,z,w',

@@ -5,3 +5,4 @@ export { createAirplane } from './airplane';
 export * from './shapes';
 export * from './trace';
 export * from './gimbal';
+export { OBJ_MAX_BYTES, OBJ_MAX_TRIANGLES, parseObj, type ObjProblem, type ObjResult } from './obj';
