@@ -60,3 +60,35 @@ export function complexRotate(out: vec2, z: ReadonlyVec2, angleInRadians: number
   out[1] = s * a + c * b;
   return out;
 }
+
+/**
+ * zⁿ for a whole n ≥ 0, by repeated multiplication (z⁰ = 1), so that it is exactly the product the
+ * lesson's "multiply by c again" button builds; n is meant to be small (a few dozen at most).
+ */
+export function complexPower(out: vec2, z: ReadonlyVec2, n: number): vec2 {
+  const a = z[0],
+    b = z[1];
+  let re = 1,
+    im = 0;
+  for (let k = 0; k < n; k++) {
+    const next = re * a - im * b;
+    im = re * b + im * a;
+    re = next;
+  }
+  out[0] = re;
+  out[1] = im;
+  return out;
+}
+
+/** z / |z|, the point of the unit circle in z's direction; 1 for z = 0 (no direction to keep). */
+export function complexNormalize(out: vec2, z: ReadonlyVec2): vec2 {
+  const r = complexAbs(z);
+  if (r === 0 || !Number.isFinite(r)) {
+    out[0] = 1;
+    out[1] = 0;
+    return out;
+  }
+  out[0] = z[0] / r;
+  out[1] = z[1] / r;
+  return out;
+}

@@ -112,6 +112,42 @@ export const slides: readonly Slide[] = [
       en: 'The 12 axis sequences, each intrinsic or extrinsic: 24 conventions, and why intrinsic XYZ is extrinsic zyx backwards.',
     },
   },
+  {
+    slug: 'complex-numbers',
+    part: 'quaternions',
+    title: { pt: 'Números complexos', en: 'Complex numbers' },
+    summary: {
+      pt: 'Pontos a + bi do plano: comprimento, soma pelo paralelogramo e o produto (ac − bd) + (ad + bc)i com números de verdade.',
+      en: 'Points a + bi of the plane: length, the sum as a parallelogram and the product (ac − bd) + (ad + bc)i with real numbers.',
+    },
+  },
+  {
+    slug: 'euler-formula',
+    part: 'quaternions',
+    title: { pt: 'A fórmula de Euler', en: 'Euler’s formula' },
+    summary: {
+      pt: 'e^{iφ} = cos φ + i sin φ percorre o círculo unitário; todo complexo é r e^{iφ}, comprimento e ângulo.',
+      en: 'e^{iφ} = cos φ + i sin φ runs round the unit circle; every complex number is r e^{iφ}, a length and an angle.',
+    },
+  },
+  {
+    slug: 'complex-product',
+    part: 'quaternions',
+    title: { pt: 'O produto de complexos', en: 'Multiplying complex numbers' },
+    summary: {
+      pt: 'Para multiplicar, multiplique os comprimentos e some os ângulos: os arcos e os triângulos semelhantes mostram por quê.',
+      en: 'To multiply, multiply the lengths and add the angles: the arcs and the similar triangles show why.',
+    },
+  },
+  {
+    slug: 'complex-rotation',
+    part: 'quaternions',
+    title: { pt: 'Rotação com números complexos', en: 'Rotation with complex numbers' },
+    summary: {
+      pt: 'Multiplicar por e^{iφ} gira o plano sem esticá-lo: um F girado por um complexo num vertex shader, e as potências cⁿ.',
+      en: 'Multiplying by e^{iφ} turns the plane without stretching it: an F turned by a complex number in a vertex shader, and the powers cⁿ.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

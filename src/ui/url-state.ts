@@ -50,7 +50,7 @@ export type Decoded<T> =
   | { readonly ok: false; readonly message: Bilingual };
 
 export type FieldType =
-  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3';
+  'number' | 'angle' | 'integer' | 'boolean' | 'choice' | 'quaternion' | 'vector3' | 'complex';
 
 export interface Field<T> {
   readonly type: FieldType;
@@ -83,6 +83,8 @@ export interface UrlState<S extends Schema> {
 
 export type Vec3Tuple = readonly [number, number, number];
 export type QuatTuple = readonly [number, number, number, number];
+/** A complex number a + bi as [a, b]. */
+export type ComplexTuple = readonly [number, number];
 
 /* ---------------------------------------------------------------------------------------------- */
 /* Numbers and their text                                                                          */
@@ -517,6 +519,62 @@ export function vector3(options: {
       return format(valid(value) ? value : fallback);
     },
   };
+}
+
+/**
+ * A complex number a + bi, `a,b` in the URL; each part clamped to [min, max] (default unbounded).
+ * With `step`, written with as many decimals as the step has, else exactly.
+ */
+export function complex(options: {
+  default: ComplexTuple;
+  min?: number;
+  max?: number;
+  step?: number;
+}): Field<ComplexTuple> {
+  const min = options.min ?? -Infinity;
+  const max = options.max ?? Infinity;
+  checkBounds(min, max, 'complex');
+  const valid = (z: unknown): z is ComplexTuple =>
+    isFiniteTuple(z, 2) && z.every((c) => c >= min && c <= max);
+  checkDefault(valid(options.default), 'complex', options.default);
+  const fallback: ComplexTuple = [options.default[0] + 0, options.default[1] + 0];
+  const decimals = options.step === undefined ? undefined : decimalsOf(options.step);
+  const one = (x: number) => (decimals === undefined ? formatExact(x) : formatDecimal(x, decimals));
+  const format = (z: ComplexTuple) => z.map(one).join(',');
+  const range = rangeText(min, max);
+  const expected: Bilingual = {
+    pt: `dois números a,b (para a + bi) separados por vírgula${range ? `, cada um ${range.pt}` : ''}`,
+    en: `two comma-separated numbers a,b (for a + bi)${range ? `, each ${range.en}` : ''}`,
+  };
+  return {
+    type: 'complex',
+    default: fallback,
+    decode(raw, key) {
+      const z = readComponents(raw, 2);
+      if (!z) return invalid(raw, key, expected, format(fallback));
+      const [a = 0, b = 0] = z;
+      const value: ComplexTuple = [clamp(a, min, max), clamp(b, min, max)];
+      if (!range || value.every((c, i) => c === z[i])) return { ok: true, value };
+      return {
+        ok: true,
+        value,
+        kind: 'clamped',
+        message: clampedMessage(raw, key, range, { pt: format(value), en: format(value) }),
+      };
+    },
+    encode(value) {
+      return format(valid(value) ? value : fallback);
+    },
+  };
+}
+
+/**
+ * The value as a link gives it back, `decode(encode(value))`: a demo that stores this shows exactly
+ * what a copied link reopens (an angle, say, goes through degrees with 4 decimals).
+ */
+export function settle<T>(field: Field<T>, value: T): T {
+  const decoded = field.decode(field.encode(value), '');
+  return decoded.ok ? decoded.value : field.default;
 }
 
 /* ---------------------------------------------------------------------------------------------- */

@@ -6,6 +6,8 @@ import {
   complexArg,
   complexFromPolar,
   complexMultiply,
+  complexNormalize,
+  complexPower,
   complexRotate,
   complexToPolar,
   wrapAngle,
@@ -62,5 +64,52 @@ describe('complex numbers', () => {
       RUNS,
     );
     expectClose(complexRotate(c2(), [1, 0], Math.PI / 2), [0, 1], 1e-15);
+  });
+});
+
+describe('powers and directions', () => {
+  it('zⁿ is z multiplied n times: lengths to the power n, angles times n', () => {
+    expectClose(complexPower(c2(), [3, 4], 0), [1, 0]);
+    expectClose(complexPower(c2(), [3, 4], 1), [3, 4]);
+    expectClose(complexPower(c2(), [0, 1], 2), [-1, 0]); // i² = −1
+    expectClose(complexPower(c2(), [0, 1], 4), [1, 0], 1e-15);
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0.5, max: 1.5, noNaN: true }),
+        angle(),
+        fc.integer({ min: 0, max: 36 }),
+        (r, phi, n) => {
+          const z = complexFromPolar(c2(), r, phi);
+          let product: Float64Array = Float64Array.from([1, 0]);
+          for (let k = 0; k < n; k++) product = complexMultiply(c2(), product, z) as Float64Array;
+          expectClose(complexPower(c2(), z, n), product, 1e-12);
+          expectClose(complexPower(c2(), z, n), complexFromPolar(c2(), r ** n, n * phi), 1e-9);
+        },
+      ),
+      RUNS,
+    );
+  });
+
+  it('zⁿ may write over z, and leaves its input alone otherwise', () => {
+    const z = Float64Array.from([0.6, 0.8]);
+    const expected = complexPower(c2(), z, 3);
+    expectClose(z, [0.6, 0.8]);
+    expectClose(complexPower(z, z, 3), expected);
+  });
+
+  it('normalizing gives the unit complex number of the same angle, and 1 for 0', () => {
+    expectClose(complexNormalize(c2(), [3, -4]), [0.6, -0.8]);
+    expectClose(complexNormalize(c2(), [0, 0]), [1, 0]);
+    expectClose(complexNormalize(c2(), [Infinity, 0]), [1, 0]);
+    fc.assert(
+      fc.property(complexArb(), (z) => {
+        fc.pre(complexAbs(z) > 1e-6);
+        const unit = complexNormalize(c2(), z);
+        expect(complexAbs(unit)).toBeCloseTo(1, 12);
+        expect(Math.cos(complexArg(unit) - complexArg(z))).toBeCloseTo(1, 12);
+        expectClose(complexNormalize(z, z), unit);
+      }),
+      RUNS,
+    );
   });
 });

@@ -1,0 +1,413 @@
+/**
+ * Slide 16, "Rotação com números complexos": multiplying by c = e^{iθ} keeps lengths and turns the
+ * plane by θ. A letter F is turned on the GPU by the complex number itself: the vertex shader
+ * (shaders/complex-rotate.vert) takes c as the `u_rotor` uniform and computes (x·a − y·b, x·b + y·a).
+ * The reader sets c on the unit circle (or frees its length to see the scaling), and multiplies by
+ * c again and again: the powers cⁿ.
+ */
+import 'katex/dist/katex.min.css';
+import rotateSource from '../../../shaders/complex-rotate.vert?raw';
+import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { createLetterF } from '../../gl/geometry';
+import {
+  complexAbs,
+  complexArg,
+  complexFromPolar,
+  complexMultiply,
+  complexPower,
+  wrapAngle,
+} from '../../math';
+import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/dom';
+import { formatAngle, formatNumber } from '../../ui/format';
+import { heading } from '../../ui/localized';
+import { onPreferencesChange } from '../../ui/preferences';
+import { mountSlide } from '../../ui/shell';
+import { t, type Bilingual } from '../../ui/strings';
+import { angle, boolean, defineState, integer, number, settle } from '../../ui/url-state';
+import { AngleSlider } from '../../ui/widgets/angle-slider';
+import { ComplexFields } from '../../ui/widgets/complex-fields';
+import {
+  ComplexPlane,
+  rgb,
+  rgba,
+  TONES,
+  type Complex,
+  type PlaneHandle,
+} from '../../ui/widgets/complex-plane';
+import { exampleButtons } from '../../ui/widgets/complex-point';
+import {
+  complexText,
+  continued,
+  factor,
+  formula,
+  num,
+  toneName,
+} from '../../ui/widgets/complex-readouts';
+import { Toggle } from '../../ui/widgets/controls';
+
+const deg = (d: number) => (d * Math.PI) / 180;
+/** Where the F stands before any turn: its lower-left corner, and its height. */
+export const F_CORNER: Complex = [0.3, 0.15];
+export const F_SIZE = 1;
+/** The F's top-right corner, the vertex followed in the readouts. */
+const P: Complex = [F_CORNER[0] + 0.68 * F_SIZE, F_CORNER[1] + F_SIZE];
+const MIN_R = 0.5;
+const MAX_R = 1.5;
+const MAX_N = 36;
+
+const STATE = defineState({
+  angle: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
+  free: boolean({ default: false }),
+  r: number({ default: 1, min: MIN_R, max: MAX_R, step: 0.0001 }),
+  n: integer({ default: 1, min: 0, max: MAX_N }),
+});
+
+mountSlide((context) => {
+  const url = bindUrlState(STATE, context);
+  const values = url.values;
+  const c: [number, number] = [1, 0];
+  const power: [number, number] = [1, 0];
+  const turnedP: [number, number] = [0, 0];
+  const length = () => (values.free ? values.r : 1);
+  const compute = () => {
+    complexFromPolar(c, length(), values.angle);
+    complexPower(power, c, values.n);
+    complexMultiply(turnedP, power, P);
+  };
+  compute();
+
+  const setAngle = (radians: number) => {
+    values.angle = settle(STATE.schema.angle, wrapAngle(radians));
+  };
+  const setLength = (r: number) => {
+    values.r = settle(STATE.schema.r, Math.max(MIN_R, Math.min(MAX_R, r)));
+  };
+
+  const handle: PlaneHandle = {
+    id: 'c',
+    name: 'c',
+    tone: TONES.w,
+    label: { pt: 'O número c', en: 'The number c' },
+    get keys() {
+      return values.free ? ('cartesian' as const) : ('polar' as const);
+    },
+    get: () => c,
+    move: (to, how) => {
+      const a = complexArg(to);
+      // Drags land on tenths of a degree (and hundredths of length); keys step from where c was.
+      setAngle(how === 'drag' ? deg(Math.round((a * 1800) / Math.PI) / 10) : a);
+      if (values.free) {
+        const r = complexAbs(to);
+        setLength(how === 'drag' ? Math.round(r * 100) / 100 : r);
+      }
+      changed();
+    },
+  };
+
+  let shape: GpuMesh | undefined;
+  const ghost = new Float64Array(2);
+  const plane = new ComplexPlane(context.stage, {
+    label: {
+      pt: 'Uma letra F girada pelo número complexo c no vertex shader, com as cópias anteriores esmaecidas, o ponto c no círculo unitário e o caminho do canto p do F.',
+      en: 'A letter F turned by the complex number c in the vertex shader, its earlier copies faded, the point c on the unit circle and the path of the F’s corner p.',
+    },
+    halfHeight: 1.9,
+    halfWidth: 2.0,
+    unitCircle: 'strong',
+    handles: [handle],
+    meshes: {
+      setup(gl) {
+        shape = createGpuMesh(gl, createLetterF(rgb(TONES.shape), F_CORNER, F_SIZE));
+      },
+      draw(renderer, view) {
+        if (!shape) return;
+        // c⁰F, c¹F, … faded, then cⁿF: the same mesh each time, only u_rotor changes.
+        for (let k = 0; k < values.n; k++) {
+          complexPower(ghost, c, k);
+          renderer.drawRotated(shape, ghost, view, k === 0 ? 0.22 : 0.12);
+        }
+        renderer.drawRotated(shape, power, view, 1);
+      },
+      teardown() {
+        shape?.dispose();
+        shape = undefined;
+      },
+    },
+    draw: ({ painter }) => {
+      // The path of p through the powers: r^t e^{iθt} p for t from 0 to n (a circle when |c| = 1).
+      const steps = Math.max(8, Math.ceil(Math.abs(values.angle * values.n) / deg(3)));
+      const trail: Complex[] = [];
+      for (let i = 0; i <= steps; i++) {
+        const s = (values.n * i) / steps;
+        const turn: Complex = [
+          length() ** s * Math.cos(values.angle * s),
+          length() ** s * Math.sin(values.angle * s),
+        ];
+        const point: [number, number] = [0, 0];
+        complexMultiply(point, turn, P);
+        trail.push(point);
+      }
+      if (values.n > 0) painter.stroke(trail, 1.5, rgba('#3d434b', 0.7), { dash: [5, 4] });
+      painter.disc(P, 4, rgba('#3d434b'));
+      painter.disc(turnedP, 4.5, rgba('#1d2126'));
+      // c itself, its angle, and cⁿ when it is not c.
+      painter.arc([0, 0], 0.3, 0, values.angle, 2, rgba(TONES.w, 0.9));
+      if (values.n !== 1 && complexAbs(power) < 2.6)
+        painter.arrow([0, 0], power, 2, rgba(TONES.w, 0.45), 10, 5);
+      painter.arrow([0, 0], c, 3, rgba(TONES.w), 12, 9);
+    },
+    labels: () => {
+      // c¹ is written c.
+      const superscript = values.n === 1 ? '' : powerText(values.n);
+      const half = values.angle / 2;
+      return [
+        { text: 'c', at: c, tone: TONES.w },
+        {
+          text: 'θ',
+          at: [0.46 * Math.cos(half), 0.46 * Math.sin(half)],
+          tone: TONES.w,
+          offset: [0, 0],
+        },
+        { text: 'p', at: P, offset: [10, -10] },
+        { text: `c${superscript}p`, at: turnedP, offset: [12, 12] },
+        ...(values.n !== 1 && complexAbs(power) < 2.6
+          ? [{ text: `c${superscript}`, at: power, tone: TONES.w }]
+          : []),
+      ];
+    },
+  });
+
+  // ——— Controls ———
+  const slider = new AngleSlider({
+    label: { pt: 'Ângulo θ de c', en: 'Angle θ of c' },
+    minRadians: -Math.PI,
+    maxRadians: Math.PI,
+    valueRadians: values.angle,
+    onInput: (radians) => {
+      setAngle(radians);
+      changed();
+    },
+  });
+  const free = new Toggle(
+    { pt: 'Deixar |c| diferente de 1', en: 'Let |c| differ from 1' },
+    values.free,
+    (on) => {
+      values.free = on;
+      if (!on) values.r = 1;
+      changed();
+    },
+  );
+  const fields = new ComplexFields({
+    name: 'c',
+    tone: TONES.w,
+    legend: { pt: 'c (arraste ou digite)', en: 'c (drag or type)' },
+    polarNames: ['r', 'θ'],
+    maxPart: MAX_R,
+    minRadius: MIN_R,
+    maxRadius: MAX_R,
+    fixedRadius: () => (values.free ? null : 1),
+    onCommit: (typed, polar): Bilingual | undefined => {
+      if (polar) {
+        setAngle(polar.angle);
+        if (values.free) setLength(polar.r);
+        changed();
+        return;
+      }
+      const r = complexAbs(typed);
+      if (r === 0) {
+        changed();
+        return {
+          pt: 'O zero não tem direção (e apagaria o F): c ficou como estava.',
+          en: 'Zero has no direction (and would wipe out the F): c stays as it was.',
+        };
+      }
+      setAngle(complexArg(typed));
+      if (values.free) setLength(r);
+      changed();
+      if (!values.free && Math.abs(r - 1) > 5e-5)
+        return {
+          pt: `Com |c| = 1, usei c/|c|: mesmo ângulo, comprimento 1 (o digitado tinha ${formatNumber(r, 3, 'pt')}).`,
+          en: `With |c| = 1, c/|c| was used: the same angle, length 1 (the typed one had ${formatNumber(r, 3, 'en')}).`,
+        };
+      if (values.free && (r < MIN_R || r > MAX_R))
+        return {
+          pt: `|c| vai de ${formatNumber(MIN_R, 1, 'pt')} a ${formatNumber(MAX_R, 1, 'pt')}: ajustei mantendo o ângulo.`,
+          en: `|c| goes from ${formatNumber(MIN_R, 1, 'en')} to ${formatNumber(MAX_R, 1, 'en')}: adjusted, keeping the angle.`,
+        };
+    },
+  });
+  const button = (label: Bilingual, className: string, action: () => void) => {
+    const element = h('button', { type: 'button', className });
+    element.addEventListener('click', action);
+    const render = () => (element.textContent = t(label));
+    render();
+    return { element, render };
+  };
+  const setPower = (n: number) => {
+    values.n = Math.max(0, Math.min(MAX_N, n));
+    changed();
+  };
+  const again = button({ pt: '× c de novo', en: '× c again' }, 'times-c', () =>
+    setPower(values.n + 1),
+  );
+  const undo = button({ pt: '÷ c', en: '÷ c' }, 'divide-c', () => setPower(values.n - 1));
+  const restart = button({ pt: 'Voltar a c¹', en: 'Back to c¹' }, 'restart-c', () => setPower(1));
+  const powerNote = h('p', { className: 'power-note', 'aria-live': 'off' });
+  const examples = exampleButtons({ pt: 'Exemplos de c:', en: 'Examples of c:' }, [
+    {
+      label: { pt: 'i (90°)', en: 'i (90°)' },
+      apply: () => example(deg(90), 1, 1),
+    },
+    {
+      label: { pt: 'e^(i·72°): 5 passos dão a volta', en: 'e^(i·72°): 5 steps go round' },
+      apply: () => example(deg(72), 1, 5),
+    },
+    {
+      label: { pt: '0,9 e^(i·40°): espiral', en: '0.9 e^(i·40°): a spiral' },
+      apply: () => example(deg(40), 0.9, 8),
+    },
+  ]);
+  function example(radians: number, r: number, n: number): void {
+    setAngle(radians);
+    values.free = r !== 1;
+    values.r = settle(STATE.schema.r, r);
+    values.n = n;
+    changed();
+  }
+  context.controls.append(
+    slider.element,
+    fields.element,
+    h('div', { className: 'button-row' }, free.element),
+    h(
+      'div',
+      { className: 'power-controls' },
+      h('div', { className: 'button-row' }, again.element, undo.element, restart.element),
+      powerNote,
+    ),
+    examples.element,
+  );
+
+  // ——— Readouts ———
+  const body = h('div', { className: 'cx-readouts' });
+  context.readouts.append(heading({ pt: 'Valores', en: 'Readouts' }), body);
+  // The shader, with the uniform it gets now.
+  const uniform = h('code', { className: 'rotor-value' });
+  const shaderCaption = h('span', { className: 'shader-caption' });
+  context.wide.append(
+    h(
+      'details',
+      { className: 'shader-panel', open: true },
+      h('summary', {}, shaderCaption),
+      h('pre', { className: 'shader-uniform' }, uniform),
+      h('pre', { className: 'shader-source', tabindex: 0 }, h('code', {}, rotateSource.trim())),
+    ),
+  );
+
+  function render(force = false): void {
+    compute();
+    slider.set(values.angle);
+    free.set(values.free);
+    fields.write(c, force);
+    const n = values.n;
+    const superscript = powerText(n);
+    const [a, b] = power;
+    const C = () => toneName('c', TONES.w);
+    const Cn = () => toneName(`c${superscript}`, TONES.w);
+    const r = length();
+    const nTimes = n * values.angle;
+    const wrapped = Math.abs(wrapAngle(nTimes) - nTimes) > 1e-9;
+    body.replaceChildren(
+      formula(C(), ` = ${complexText(c, 3)}`),
+      formula(
+        '|',
+        C(),
+        `| = ${num(r, 2)}`,
+        h('span', { className: 'cx-gap' }, 'arg '),
+        C(),
+        ` = θ = ${formatAngle(values.angle)}`,
+      ),
+      h('h3', { className: 'cx-subhead' }, t({ pt: 'Potência', en: 'Power' }) + ` n = ${n}`),
+      formula(Cn(), ` = ${complexText(power, 3)}`),
+      formula('|', Cn(), `| = |c|${superscript} = ${num(complexAbs(power), 3)}`),
+      formula(
+        'arg ',
+        Cn(),
+        ` = ${n}·θ = ${formatAngle(nTimes)}`,
+        wrapped ? h('span', { className: 'cx-wrap' }, ` ≡ ${formatAngle(wrapAngle(nTimes))}`) : '',
+      ),
+      h('h3', { className: 'cx-subhead' }, t({ pt: 'Um vértice', en: 'One vertex' })),
+      formula(`p = x + yi = ${complexText(P)}`),
+      formula(`c${superscript}p = (x·a − y·b) + (x·b + y·a)i`),
+      continued(
+        `= (${factor(P[0])}·${factor(a, 3)} − ${factor(P[1])}·${factor(b, 3)}) + (${factor(P[0])}·${factor(b, 3)} + ${factor(P[1])}·${factor(a, 3)})i`,
+      ),
+      continued(`= ${complexText(turnedP, 3)}`),
+      formula(
+        `|p| = ${num(complexAbs(P), 3)}`,
+        h('span', { className: 'cx-gap' }, ''),
+        `|c${superscript}p| = ${num(complexAbs(turnedP), 3)}`,
+      ),
+    );
+    if (r !== 1) {
+      const stretch = r ** n;
+      body.append(
+        h(
+          'p',
+          { className: 'scale-note' },
+          t({
+            pt: `|c| = ${num(r)}: além de girar, cada multiplicação estica o F por ${num(r)} (a área, por ${num(r * r)}). Depois de ${n} vezes, por |c|${superscript} = ${num(stretch, 3)}. Só os números de comprimento 1 giram sem deformar.`,
+            en: `|c| = ${num(r)}: besides turning, each multiplication stretches the F by ${num(r)} (its area by ${num(r * r)}). After ${n} times, by |c|${superscript} = ${num(stretch, 3)}. Only numbers of length 1 turn without distorting.`,
+          }),
+        ),
+      );
+    }
+    powerNote.textContent = t({
+      pt: `Mostrando c${superscript}F: o F multiplicado por c ${n === 1 ? 'uma vez' : `${n} vezes`}.`,
+      en: `Showing c${superscript}F: the F multiplied by c ${n === 1 ? 'once' : `${n} times`}.`,
+    });
+    again.element.disabled = n >= MAX_N;
+    undo.element.disabled = n <= 0;
+    uniform.textContent = `uniform vec2 u_rotor; // = vec2(${a.toFixed(3)}, ${b.toFixed(3)}), c${superscript}`;
+    shaderCaption.textContent = t({
+      pt: 'O vertex shader que gira o F (shaders/complex-rotate.vert): cada vértice x + yi é multiplicado por u_rotor = a + bi.',
+      en: 'The vertex shader that turns the F (shaders/complex-rotate.vert): each vertex x + yi is multiplied by u_rotor = a + bi.',
+    });
+    [again, undo, restart].forEach((b) => b.render());
+    context.announce(
+      `c = ${complexText(c, 3)}, n = ${n}, c${superscript} = ${complexText(power, 3)}`,
+    );
+  }
+
+  function changed(): void {
+    url.save();
+    render(true);
+    plane.requestRender();
+  }
+
+  const unsubscribe = onPreferencesChange(() => {
+    render();
+    plane.requestRender();
+  });
+  render(true);
+
+  return {
+    dispose() {
+      unsubscribe();
+      plane.dispose();
+      slider.dispose();
+      free.dispose();
+      fields.dispose();
+      examples.dispose();
+    },
+  };
+});
+
+/** n as a superscript: ⁰ … ³⁶. */
+function powerText(n: number): string {
+  const digits = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+  return String(n)
+    .split('')
+    .map((d) => digits[Number(d)] ?? d)
+    .join('');
+}

@@ -1,0 +1,40 @@
+/**
+ * Complex numbers as the reader sees them: a + bi with the language's decimal mark and a true
+ * minus, and the polar form r·e^{iφ} with the angle in the reader's units. Plus the one rounding
+ * every complex-plane demo applies to what a drag or a key gives.
+ */
+import type { Language } from './preferences';
+import { formatAngle, formatNumber } from './format';
+import type { AngleUnits } from './preferences';
+
+export type Complex = readonly [number, number];
+
+/** "1,50 + 0,50i", "0,25 − 1,75i": both parts always shown, the sign between them. */
+export function formatComplex(z: Complex, digits = 2, language?: Language): string {
+  const re = formatNumber(z[0], digits, language);
+  const im = formatNumber(Math.abs(z[1]), digits, language);
+  // The sign of what is shown (−0,001 shown as 0,00 gets a plus).
+  const negative = z[1] < 0 && /[1-9]/.test(im);
+  return `${re} ${negative ? '−' : '+'} ${im}i`;
+}
+
+/** "1,58 · e^(i·18,4°)" as plain text (for spoken labels; the readouts use superscripts). */
+export function formatPolarText(
+  r: number,
+  angleInRadians: number,
+  digits = 2,
+  units?: AngleUnits,
+  language?: Language,
+): string {
+  return `${formatNumber(r, digits, language)} · e^(i·${formatAngle(angleInRadians, units, language)})`;
+}
+
+/** z with both parts rounded to multiples of `step` (−0 made 0). */
+export function snapComplex(z: Complex, step: number): [number, number] {
+  const snap = (x: number) => Math.round(x / step) * step + 0;
+  // Dividing by the inverse step keeps decimal steps exact (0.01 · 123 is not 1.23).
+  const inverse = 1 / step;
+  if (Number.isInteger(inverse))
+    return [Math.round(z[0] * inverse) / inverse + 0, Math.round(z[1] * inverse) / inverse + 0];
+  return [snap(z[0]), snap(z[1])];
+}
