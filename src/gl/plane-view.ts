@@ -70,3 +70,79 @@ export function viewUniform(out: Float32Array, view: PlaneView): Float32Array {
   out[3] = -view.centre[1] * sy;
   return out;
 }
+
+/**
+ * Where a dragged point lands: on a grid line (multiples of `step`) when within `tolerance` of it
+ * in that coordinate, or for 'polar' points, on a multiple of 15° when within `tolerance` along the
+ * circle. Pure, for tests.
+ */
+export function snapDrag(
+  to: PlanePoint,
+  keys: 'cartesian' | 'polar',
+  tolerance: number,
+  step = 0.5,
+): [number, number] {
+  if (keys === 'polar') {
+    const r = Math.hypot(to[0], to[1]);
+    if (r === 0) return [to[0], to[1]];
+    const angle = Math.atan2(to[1], to[0]);
+    const notch = Math.PI / 12;
+    const nearest = Math.round(angle / notch) * notch;
+    if (Math.abs(angle - nearest) * r > tolerance) return [to[0], to[1]];
+    return [r * Math.cos(nearest), r * Math.sin(nearest)];
+  }
+  const snap = (x: number) => {
+    const nearest = Math.round(x / step) * step;
+    return Math.abs(x - nearest) <= tolerance ? nearest + 0 : x;
+  };
+  return [snap(to[0]), snap(to[1])];
+}
+
+/**
+ * The grid's spacing at this scale: lines every `minor` unit, numbered every `major`, with the
+ * numbered lines at least about 45 CSS pixels apart (1, 2, 5, 10, 20, 50 … units).
+ */
+export function gridSteps(pixelsPerUnit: number): { major: number; minor: number } {
+  if (pixelsPerUnit >= 140) return { major: 1, minor: 0.25 };
+  for (let decade = 1; decade < 1e9; decade *= 10) {
+    for (const m of [1, 2, 5]) {
+      const major = m * decade;
+      // 1 → halves, 2 → ones, 5 → ones, 10 → fives, 20 → tens, 50 → tens …
+      if (major * pixelsPerUnit >= 45)
+        return { major, minor: m === 1 ? major / 2 : m === 2 ? major / 2 : major / 5 };
+    }
+  }
+  return { major: 1e9, minor: 1e9 };
+}
+
+/** How far out the view may zoom: the base extent times 2, 4, … up to this. */
+export const MAX_ZOOM = 256;
+
+/**
+ * The smallest zoom-out (1, 2, 4, … MAX_ZOOM) of the view with `halfHeight` (and `halfWidth`) at
+ * which every point is inside the picture, with a margin of 8% of each side.
+ */
+export function fitZoom(
+  width: number,
+  height: number,
+  halfHeight: number,
+  halfWidth: number,
+  points: readonly PlanePoint[],
+): number {
+  for (let zoom = 1; zoom < MAX_ZOOM; zoom *= 2) {
+    const [left, bottom, right, top] = visibleBounds(
+      fitView(width, height, halfHeight * zoom, halfWidth * zoom),
+    );
+    const inside = points.every(
+      (p) =>
+        !Number.isFinite(p[0]) ||
+        !Number.isFinite(p[1]) ||
+        (p[0] >= left * 0.92 &&
+          p[0] <= right * 0.92 &&
+          p[1] >= bottom * 0.92 &&
+          p[1] <= top * 0.92),
+    );
+    if (inside) return zoom;
+  }
+  return MAX_ZOOM;
+}

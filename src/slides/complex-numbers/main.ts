@@ -24,9 +24,11 @@ import {
   formula,
   num,
   toneName,
+  gap,
 } from '../../ui/widgets/complex-readouts';
 
-const MAX_PART = 2.5;
+/** The parts a and b stay within ±MAX_PART (the view zooms out to hold what is typed). */
+const MAX_PART = 100;
 
 const STATE = defineState({
   z: complex({ default: [1.5, 0.5], min: -MAX_PART, max: MAX_PART, step: TYPED_STEP }),
@@ -81,6 +83,7 @@ mountSlide((context) => {
     halfHeight: 2.7,
     halfWidth: 2.9,
     handles: [z.handle, w.handle],
+    fit: () => [values.z, values.w, sum],
     draw: ({ painter }) => {
       const a = values.z,
         b = values.w;
@@ -167,7 +170,8 @@ mountSlide((context) => {
         '|',
         name,
         `| = √(${factor(x)}² + ${factor(y)}²) = ${num(value, 3)}`,
-        h('span', { className: 'cx-gap' }, 'arg '),
+        gap(),
+        'arg ',
         name.cloneNode(true),
         ` = ${formatAngle(complexArg([x, y]))}`,
       );
@@ -202,7 +206,7 @@ mountSlide((context) => {
         'arg ',
         P(),
         ` = ${formatAngle(argP)}`,
-        h('span', { className: 'cx-gap' }, ''),
+        gap(),
         'arg ',
         toneName('z', TONES.z),
         ' + arg ',

@@ -17,9 +17,17 @@ import { boolean, complex, defineState } from '../../ui/url-state';
 import { Toggle } from '../../ui/widgets/controls';
 import { ComplexPlane, rgba, TONES, type Complex } from '../../ui/widgets/complex-plane';
 import { complexPoint, exampleButtons, TYPED_STEP } from '../../ui/widgets/complex-point';
-import { angleSum, complexText, formula, num, toneName } from '../../ui/widgets/complex-readouts';
+import {
+  angleSum,
+  complexText,
+  formula,
+  gap,
+  num,
+  toneName,
+} from '../../ui/widgets/complex-readouts';
 
-const MAX_PART = 2.5;
+/** The parts a and b stay within ±MAX_PART (the view zooms out to hold what is typed). */
+const MAX_PART = 100;
 /** Radii of the angle arcs, plane units: φ, θ, then φ + θ. */
 const ARC = { z: 0.42, w: 0.6, product: 0.8 } as const;
 
@@ -72,6 +80,7 @@ mountSlide((context) => {
     halfHeight: 2.7,
     halfWidth: 2.9,
     handles: [z.handle, w.handle],
+    fit: () => [values.z, values.w, product],
     draw: ({ painter }) => {
       const a = values.z,
         b = values.w;
@@ -232,14 +241,7 @@ mountSlide((context) => {
         t({ pt: 'Conferindo pela fórmula', en: 'Checking with the formula' }),
       ),
       formula(P(), ` = (ac − bd) + (ad + bc)i = ${complexText(product)}`),
-      formula(
-        '|',
-        P(),
-        `| = ${num(length, 3)}`,
-        h('span', { className: 'cx-gap' }, 'arg '),
-        P(),
-        ` = ${formatAngle(argP)}`,
-      ),
+      formula('|', P(), `| = ${num(length, 3)}`, gap(), 'arg ', P(), ` = ${formatAngle(argP)}`),
     );
     context.announce(
       `|zw| = ${num(r, 3)} × ${num(s, 3)} = ${num(length, 3)}; arg zw = ${formatAngle(argP)}`,

@@ -43,8 +43,9 @@ import {
   formula,
   num,
   toneName,
+  gap,
 } from '../../ui/widgets/complex-readouts';
-import { Toggle } from '../../ui/widgets/controls';
+import { prefersReducedMotion, Toggle } from '../../ui/widgets/controls';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 /** Where the F stands before any turn: its lower-left corner, and its height. */
@@ -55,6 +56,8 @@ const P: Complex = [F_CORNER[0] + 0.68 * F_SIZE, F_CORNER[1] + F_SIZE];
 const MIN_R = 0.5;
 const MAX_R = 1.5;
 const MAX_N = 36;
+/** How long one "× c" takes to turn the F, milliseconds. */
+const TWEEN_MS = 450;
 
 const STATE = defineState({
   angle: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
@@ -105,6 +108,18 @@ mountSlide((context) => {
     },
   };
 
+  // While "× c" plays, the F turns from cⁿF to cⁿ⁺¹F along t ↦ cᵗ (|c|ᵗ e^{iθt}); at rest t = n.
+  let shownPower = values.n;
+  let tween = 0;
+  const shownRotor: [number, number] = [1, 0];
+  const shownP: [number, number] = [0, 0];
+  const rotorAt = (out: [number, number], t: number) => {
+    if (t === values.n) return ((out[0] = power[0]), (out[1] = power[1]), out);
+    const r = length() ** t;
+    out[0] = r * Math.cos(values.angle * t);
+    out[1] = r * Math.sin(values.angle * t);
+    return out;
+  };
   let shape: GpuMesh | undefined;
   const ghost = new Float64Array(2);
   const plane = new ComplexPlane(context.stage, {
@@ -123,11 +138,11 @@ mountSlide((context) => {
       draw(renderer, view) {
         if (!shape) return;
         // c⁰F, c¹F, … faded, then cⁿF: the same mesh each time, only u_rotor changes.
-        for (let k = 0; k < values.n; k++) {
+        for (let k = 0; k < Math.min(values.n, Math.ceil(shownPower)); k++) {
           complexPower(ghost, c, k);
           renderer.drawRotated(shape, ghost, view, k === 0 ? 0.22 : 0.12);
         }
-        renderer.drawRotated(shape, power, view, 1);
+        renderer.drawRotated(shape, rotorAt(shownRotor, shownPower), view, 1);
       },
       teardown() {
         shape?.dispose();
@@ -136,10 +151,10 @@ mountSlide((context) => {
     },
     draw: ({ painter }) => {
       // The path of p through the powers: r^t e^{iθt} p for t from 0 to n (a circle when |c| = 1).
-      const steps = Math.max(8, Math.ceil(Math.abs(values.angle * values.n) / deg(3)));
+      const steps = Math.max(8, Math.ceil(Math.abs(values.angle * shownPower) / deg(3)));
       const trail: Complex[] = [];
       for (let i = 0; i <= steps; i++) {
-        const s = (values.n * i) / steps;
+        const s = (shownPower * i) / steps;
         const turn: Complex = [
           length() ** s * Math.cos(values.angle * s),
           length() ** s * Math.sin(values.angle * s),
@@ -148,9 +163,10 @@ mountSlide((context) => {
         complexMultiply(point, turn, P);
         trail.push(point);
       }
-      if (values.n > 0) painter.stroke(trail, 1.5, rgba('#3d434b', 0.7), { dash: [5, 4] });
+      if (shownPower > 0) painter.stroke(trail, 1.5, rgba('#3d434b', 0.7), { dash: [5, 4] });
       painter.disc(P, 4, rgba('#3d434b'));
-      painter.disc(turnedP, 4.5, rgba('#1d2126'));
+      complexMultiply(shownP, rotorAt(shownRotor, shownPower), P);
+      painter.disc(shownP, 4.5, rgba('#1d2126'));
       // c itself, its angle, and cⁿ when it is not c.
       painter.arc([0, 0], 0.3, 0, values.angle, 2, rgba(TONES.w, 0.9));
       if (values.n !== 1 && complexAbs(power) < 2.6)
@@ -170,7 +186,7 @@ mountSlide((context) => {
           offset: [0, 0],
         },
         { text: 'p', at: P, offset: [10, -10] },
-        { text: `c${superscript}p`, at: turnedP, offset: [12, 12] },
+        { text: `c${superscript}p`, at: shownP, offset: [12, 12] },
         ...(values.n !== 1 && complexAbs(power) < 2.6
           ? [{ text: `c${superscript}`, at: power, tone: TONES.w }]
           : []),
@@ -203,7 +219,8 @@ mountSlide((context) => {
     tone: TONES.w,
     legend: { pt: 'c (arraste ou digite)', en: 'c (drag or type)' },
     polarNames: ['r', 'θ'],
-    maxPart: MAX_R,
+    // Any a + bi is taken: its direction gives θ, and its length is held or limited below.
+    maxPart: Infinity,
     minRadius: MIN_R,
     maxRadius: MAX_R,
     fixedRadius: () => (values.free ? null : 1),
@@ -245,8 +262,22 @@ mountSlide((context) => {
     return { element, render };
   };
   const setPower = (n: number) => {
+    const from = shownPower;
     values.n = Math.max(0, Math.min(MAX_N, n));
     changed();
+    // One step is shown turning (unless the reader asked for less motion).
+    if (prefersReducedMotion() || Math.abs(values.n - from) !== 1) return;
+    let start = 0;
+    const to = values.n;
+    const frame = (time: number) => {
+      if (!start) start = time;
+      const progress = Math.min(1, (time - start) / TWEEN_MS);
+      const eased = progress * progress * (3 - 2 * progress);
+      shownPower = progress >= 1 ? to : from + (to - from) * eased;
+      plane.requestRender();
+      tween = progress < 1 ? requestAnimationFrame(frame) : 0;
+    };
+    tween = requestAnimationFrame(frame);
   };
   const again = button({ pt: '× c de novo', en: '× c again' }, 'times-c', () =>
     setPower(values.n + 1),
@@ -323,7 +354,8 @@ mountSlide((context) => {
         '|',
         C(),
         `| = ${num(r, 2)}`,
-        h('span', { className: 'cx-gap' }, 'arg '),
+        gap(),
+        'arg ',
         C(),
         ` = θ = ${formatAngle(values.angle)}`,
       ),
@@ -345,7 +377,7 @@ mountSlide((context) => {
       continued(`= ${complexText(turnedP, 3)}`),
       formula(
         `|p| = ${num(complexAbs(P), 3)}`,
-        h('span', { className: 'cx-gap' }, ''),
+        gap(),
         `|c${superscript}p| = ${num(complexAbs(turnedP), 3)}`,
       ),
     );
@@ -368,7 +400,7 @@ mountSlide((context) => {
     });
     again.element.disabled = n >= MAX_N;
     undo.element.disabled = n <= 0;
-    uniform.textContent = `uniform vec2 u_rotor; // = vec2(${a.toFixed(3)}, ${b.toFixed(3)}), c${superscript}`;
+    uniform.textContent = `uniform vec2 u_rotor; // = vec2(${glsl(a)}, ${glsl(b)}), c${superscript}`;
     shaderCaption.textContent = t({
       pt: 'O vertex shader que gira o F (shaders/complex-rotate.vert): cada vértice x + yi é multiplicado por u_rotor = a + bi.',
       en: 'The vertex shader that turns the F (shaders/complex-rotate.vert): each vertex x + yi is multiplied by u_rotor = a + bi.',
@@ -380,6 +412,10 @@ mountSlide((context) => {
   }
 
   function changed(): void {
+    // Any change ends a turn under way: the picture shows the state as it now is.
+    cancelAnimationFrame(tween);
+    tween = 0;
+    shownPower = values.n;
     url.save();
     render(true);
     plane.requestRender();
@@ -393,6 +429,7 @@ mountSlide((context) => {
 
   return {
     dispose() {
+      cancelAnimationFrame(tween);
       unsubscribe();
       plane.dispose();
       slider.dispose();
@@ -402,6 +439,12 @@ mountSlide((context) => {
     },
   };
 });
+
+/** A float as GLSL writes it, 3 decimals, never -0.000. */
+function glsl(x: number): string {
+  const text = x.toFixed(3);
+  return text === '-0.000' ? '0.000' : text;
+}
 
 /** n as a superscript: ⁰ … ³⁶. */
 function powerText(n: number): string {

@@ -27,6 +27,7 @@ import {
   polar,
   sup,
   toneName,
+  gap,
 } from '../../ui/widgets/complex-readouts';
 import { PlayPause } from '../../ui/widgets/controls';
 
@@ -227,13 +228,7 @@ mountSlide((context) => {
     const Z = () => toneName('z', TONES.sum);
     body.replaceChildren(
       formula(`φ = ${formatAngle(values.phi)}`),
-      formula(
-        cos,
-        ` = ${num(c, 3)}`,
-        h('span', { className: 'cx-gap' }, ''),
-        sin,
-        ` = ${num(s, 3)}`,
-      ),
+      formula(cos, ` = ${num(c, 3)}`, gap(), sin, ` = ${num(s, 3)}`),
       formula(unitName(), ' = ', cos.cloneNode(true), ' + i ', sin.cloneNode(true)),
       continued(`= ${complexText(unit, 3)}`),
       formula(
@@ -251,7 +246,8 @@ mountSlide((context) => {
         '|',
         Z(),
         `| = r = ${num(values.r)}`,
-        h('span', { className: 'cx-gap' }, 'arg '),
+        gap(),
+        'arg ',
         Z(),
         ` = φ = ${formatAngle(values.phi)}`,
       ),

@@ -30,7 +30,7 @@ export interface ComplexFieldsOptions {
   readonly tone: string;
   /** Text, or text per language; `^(…)` is written as a superscript. */
   readonly legend: Bilingual | string;
-  /** Each of a and b is kept within ±maxPart. */
+  /** Each of a and b is kept within ±maxPart (Infinity: the demo limits what it takes itself). */
   readonly maxPart: number;
   /** r is kept within [minRadius, maxRadius]. */
   readonly maxRadius: number;
@@ -177,8 +177,8 @@ export class ComplexFields {
       row,
       outside
         ? {
-            pt: `Cada parte vai de −${formatNumber(max, 0, 'pt')} a ${formatNumber(max, 0, 'pt')}: ajustei para caber.`,
-            en: `Each part goes from −${formatNumber(max, 0, 'en')} to ${formatNumber(max, 0, 'en')}: adjusted to fit.`,
+            pt: `Cada parte vai de −${short(max, 'pt')} a ${short(max, 'pt')}: ajustei para caber.`,
+            en: `Each part goes from −${short(max, 'en')} to ${short(max, 'en')}: adjusted to fit.`,
           }
         : (note ?? null),
       'note',
@@ -192,13 +192,14 @@ export class ComplexFields {
     if (!values) return;
     const [typedR = 0, typedAngle = 0] = values;
     const fixed = this.options.fixedRadius?.() ?? null;
+    const lengthName = this.options.polarNames?.[0] ?? 'r';
     if (fixed === null && typedR < 0) {
       row.inputs[0]?.setAttribute('aria-invalid', 'true');
       this.say(
         row,
         {
-          pt: 'r é um comprimento: não pode ser negativo. (Para virar ao contrário, some 180° a φ.)',
-          en: 'r is a length: it cannot be negative. (To point the other way, add 180° to φ.)',
+          pt: `${lengthName} é um comprimento: não pode ser negativo. (Para apontar ao contrário, some 180° ao ângulo.)`,
+          en: `${lengthName} is a length: it cannot be negative. (To point the other way, add 180° to the angle.)`,
         },
         'error',
       );
@@ -217,8 +218,8 @@ export class ComplexFields {
       row,
       fixed === null && r !== typedR
         ? {
-            pt: `r vai de ${formatNumber(min, 2, 'pt')} a ${formatNumber(max, 2, 'pt')}: ajustei para ${formatNumber(r, 2, 'pt')}.`,
-            en: `r goes from ${formatNumber(min, 2, 'en')} to ${formatNumber(max, 2, 'en')}: set to ${formatNumber(r, 2, 'en')}.`,
+            pt: `${lengthName} vai de ${short(min, 'pt')} a ${short(max, 'pt')}: ajustei para ${formatNumber(r, 2, 'pt')}.`,
+            en: `${lengthName} goes from ${short(min, 'en')} to ${short(max, 'en')}: set to ${formatNumber(r, 2, 'en')}.`,
           }
         : (note ??
             (wrapped
@@ -238,7 +239,8 @@ export class ComplexFields {
     let ok = true;
     values.forEach((value, i) => {
       const bad = !Number.isFinite(value);
-      row.inputs[i]?.toggleAttribute('aria-invalid', bad);
+      if (bad) row.inputs[i]?.setAttribute('aria-invalid', 'true');
+      else row.inputs[i]?.removeAttribute('aria-invalid');
       if (bad) ok = false;
     });
     if (!ok) this.say(row, NOT_A_NUMBER, 'error');
@@ -319,4 +321,10 @@ export class ComplexFields {
     this.renderMessages();
     this.fill(force);
   }
+}
+
+/** A limit as short as it can be written: 2, 2,5, 0,25. */
+function short(x: number, language: 'pt' | 'en'): string {
+  const digits = Number.isInteger(x) ? 0 : Number.isInteger(x * 10) ? 1 : 2;
+  return formatNumber(x, digits, language);
 }

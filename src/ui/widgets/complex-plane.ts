@@ -19,7 +19,10 @@ import { PlaneRenderer } from '../../gl/plane-renderer';
 import {
   canvasToPlane,
   fitView,
+  fitZoom,
+  gridSteps,
   planeToCanvas,
+  snapDrag,
   visibleBounds,
   type PlaneView,
 } from '../../gl/plane-view';
@@ -63,33 +66,6 @@ const CIRCLE = rgba('#3d434b', 0.55);
 const GRAB_RADIUS = 30;
 /** A drag this close (CSS pixels) to a half-unit grid line, or a multiple of 15°, lands on it. */
 const SNAP_PIXELS = 5;
-
-/**
- * Where a dragged point lands: on a grid line (multiples of `step`) when within `tolerance` of it
- * in that coordinate, or for 'polar' points, on a multiple of 15° when within `tolerance` along the
- * circle. Pure, for tests.
- */
-export function snapDrag(
-  to: Complex,
-  keys: 'cartesian' | 'polar',
-  tolerance: number,
-  step = 0.5,
-): [number, number] {
-  if (keys === 'polar') {
-    const r = Math.hypot(to[0], to[1]);
-    if (r === 0) return [to[0], to[1]];
-    const angle = Math.atan2(to[1], to[0]);
-    const notch = Math.PI / 12;
-    const nearest = Math.round(angle / notch) * notch;
-    if (Math.abs(angle - nearest) * r > tolerance) return [to[0], to[1]];
-    return [r * Math.cos(nearest), r * Math.sin(nearest)];
-  }
-  const snap = (x: number) => {
-    const nearest = Math.round(x / step) * step;
-    return Math.abs(x - nearest) <= tolerance ? nearest + 0 : x;
-  };
-  return [snap(to[0]), snap(to[1])];
-}
 
 export interface PlaneHandle {
   /** Names the point in `data-handle` (tests) and in the slide's code: 'z', 'w', 'c'. */
@@ -145,6 +121,11 @@ export interface ComplexPlaneOptions {
   readonly handles: readonly PlaneHandle[];
   /** Strokes, arrows and points of the slide, drawn over the grid (and over the meshes). */
   readonly draw: (drawing: PlaneDrawing) => void;
+  /**
+   * Points the picture must hold: when one is outside, the view zooms out (by 2, 4, …) until all
+   * fit, and back in when they return; never during a drag.
+   */
+  readonly fit?: () => readonly Complex[];
   /** Labels over the plane, asked for at every frame. */
   readonly labels?: () => readonly PlaneLabel[];
   readonly meshes?: PlaneMeshes;
@@ -165,6 +146,7 @@ export class ComplexPlane {
   private labelElements: HTMLElement[] = [];
   private tickElements: HTMLElement[] = [];
   private ticksFor = '';
+  private zoom = 1;
   private drag: {
     readonly handle: PlaneHandle;
     readonly pointer: number;
@@ -265,8 +247,8 @@ export class ComplexPlane {
     return fitView(
       this.canvas.clientWidth,
       this.canvas.clientHeight,
-      this.options.halfHeight,
-      this.options.halfWidth,
+      this.options.halfHeight * this.zoom,
+      (this.options.halfWidth ?? 0) * this.zoom,
     );
   }
 
@@ -289,6 +271,14 @@ export class ComplexPlane {
   private draw(deviceWidth: number): void {
     const renderer = this.renderer;
     if (!renderer) return;
+    if (this.options.fit && !this.drag)
+      this.zoom = fitZoom(
+        this.canvas.clientWidth,
+        this.canvas.clientHeight,
+        this.options.halfHeight,
+        this.options.halfWidth ?? 0,
+        this.options.fit(),
+      );
     const view = this.view;
     const ratio = deviceWidth / Math.max(1, view.width);
     renderer.begin(PAPER);
@@ -311,26 +301,25 @@ export class ComplexPlane {
   private drawGrid(view: PlaneView): void {
     const p = this.painter;
     const [left, bottom, right, top] = visibleBounds(view);
-    const minor = view.pixelsPerUnit >= 140 ? 0.25 : 0.5;
-    for (let x = Math.ceil(left / minor) * minor; x <= right; x += minor) {
-      const major = Math.abs(x - Math.round(x)) < 1e-9;
-      p.segment([x, bottom], [x, top], 1, major ? GRID_MAJOR : GRID_MINOR);
+    const { major, minor } = gridSteps(view.pixelsPerUnit);
+    const onMajor = (v: number) => Math.abs(v / major - Math.round(v / major)) < 1e-9;
+    for (let i = Math.ceil(left / minor); i * minor <= right; i++) {
+      const x = i * minor;
+      p.segment([x, bottom], [x, top], 1, onMajor(x) ? GRID_MAJOR : GRID_MINOR);
     }
-    for (let y = Math.ceil(bottom / minor) * minor; y <= top; y += minor) {
-      const major = Math.abs(y - Math.round(y)) < 1e-9;
-      p.segment([left, y], [right, y], 1, major ? GRID_MAJOR : GRID_MINOR);
+    for (let i = Math.ceil(bottom / minor); i * minor <= top; i++) {
+      const y = i * minor;
+      p.segment([left, y], [right, y], 1, onMajor(y) ? GRID_MAJOR : GRID_MINOR);
     }
     const strong = this.options.unitCircle === 'strong';
     p.circle([0, 0], 1, strong ? 2.25 : 1.5, strong ? rgba('#3d434b', 0.75) : CIRCLE);
     const margin = 6 / view.pixelsPerUnit;
     p.arrow([left, 0], [right - margin, 0], 1.5, AXIS, 10);
     p.arrow([0, bottom], [0, top - margin], 1.5, AXIS, 10);
-    // Ticks on the axes at the whole numbers.
+    // Ticks on the axes at the numbered lines.
     const tick = 4 / view.pixelsPerUnit;
-    for (let x = Math.ceil(left + 0.25); x <= right - 0.3; x++)
-      if (x !== 0) p.segment([x, -tick], [x, tick], 1.5, AXIS);
-    for (let y = Math.ceil(bottom + 0.25); y <= top - 0.3; y++)
-      if (y !== 0) p.segment([-tick, y], [tick, y], 1.5, AXIS);
+    for (const x of numbered(left, right, major)) p.segment([x, -tick], [x, tick], 1.5, AXIS);
+    for (const y of numbered(bottom, top, major)) p.segment([-tick, y], [tick, y], 1.5, AXIS);
   }
 
   /** Moves the buttons and labels to their points, and writes the mapping on the frame. */
@@ -374,14 +363,17 @@ export class ComplexPlane {
       // Kept inside the picture, so a point off the edge still shows its name at the edge.
       const px = Math.min(view.width - 10, Math.max(10, x + dx));
       const py = Math.min(view.height - 10, Math.max(10, y - dy));
-      element.classList.toggle('clamped', px !== x + dx || py !== y - dy);
+      const clamped = px !== x + dx || py !== y - dy;
+      element.classList.toggle('clamped', clamped);
+      // Held at the edge: an arrow says which way the point is.
+      if (clamped) element.prepend(towards(x - view.width / 2, view.height / 2 - y));
       element.style.transform = `translate(${px.toFixed(1)}px, ${py.toFixed(1)}px) translate(-50%, -50%)`;
     });
   }
 
   /** The numbers along the axes, and Re / Im at their ends (rebuilt when the size changes). */
   private placeTicks(view: PlaneView): void {
-    const key = `${view.width}x${view.height}:${getLanguage()}`;
+    const key = `${view.width}x${view.height}x${view.pixelsPerUnit}:${getLanguage()}`;
     if (key === this.ticksFor) return;
     this.ticksFor = key;
     for (const element of this.tickElements) element.remove();
@@ -395,10 +387,9 @@ export class ComplexPlane {
       this.labelLayer.prepend(element);
     };
     const number = (n: number) => formatNumber(n, 0);
-    for (let x = Math.ceil(left + 0.25); x <= right - 0.3; x++)
-      if (x !== 0) put(number(x), [x, 0], 0, -13, 'tick');
-    for (let y = Math.ceil(bottom + 0.25); y <= top - 0.3; y++) {
-      if (y === 0) continue;
+    const { major } = gridSteps(view.pixelsPerUnit);
+    for (const x of numbered(left, right, major)) put(number(x), [x, 0], 0, -13, 'tick');
+    for (const y of numbered(bottom, top, major)) {
       const text = y === 1 ? 'i' : y === -1 ? '−i' : `${number(y)}i`;
       put(text, [0, y], -14, 0, 'tick tick-im');
     }
@@ -468,7 +459,12 @@ export class ComplexPlane {
     this.frame.classList.add('dragging');
     if (distance > GRAB_RADIUS)
       handle.move(
-        snapDrag(at, handle.keys ?? 'cartesian', SNAP_PIXELS / view.pixelsPerUnit),
+        snapDrag(
+          at,
+          handle.keys ?? 'cartesian',
+          SNAP_PIXELS / view.pixelsPerUnit,
+          gridSteps(view.pixelsPerUnit).minor,
+        ),
         'drag',
       );
   }
@@ -478,13 +474,39 @@ export class ComplexPlane {
     if (!drag || event.pointerId !== drag.pointer) return;
     const at = this.pointAt(event);
     const to: Complex = [at[0] + drag.offset[0], at[1] + drag.offset[1]];
-    const tolerance = SNAP_PIXELS / this.view.pixelsPerUnit;
-    drag.handle.move(snapDrag(to, drag.handle.keys ?? 'cartesian', tolerance), 'drag');
+    const { pixelsPerUnit } = this.view;
+    drag.handle.move(
+      snapDrag(
+        to,
+        drag.handle.keys ?? 'cartesian',
+        SNAP_PIXELS / pixelsPerUnit,
+        gridSteps(pixelsPerUnit).minor,
+      ),
+      'drag',
+    );
   }
 
   private onUp(event: PointerEvent): void {
     if (!this.drag || event.pointerId !== this.drag.pointer) return;
     this.drag = null;
     this.frame.classList.remove('dragging');
+    // The view may zoom again now (to hold a point dragged past the edge).
+    this.requestRender();
   }
+}
+
+/** The multiples of `step` from `from` to `to`, leaving out 0 and those too near the ends. */
+function numbered(from: number, to: number, step: number): number[] {
+  const out: number[] = [];
+  const margin = 0.25 * step;
+  for (let i = Math.ceil((from + margin) / step); i * step <= to - margin; i++)
+    if (i !== 0) out.push(i * step);
+  return out;
+}
+
+/** The arrow among ← ↙ ↓ ↘ → ↗ ↑ ↖ nearest the direction (dx, dy), y up. */
+function towards(dx: number, dy: number): string {
+  const arrows = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
+  const octant = Math.round(Math.atan2(dy, dx) / (Math.PI / 4));
+  return `${arrows[(octant + 8) % 8] ?? ''} `;
 }

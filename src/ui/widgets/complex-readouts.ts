@@ -26,6 +26,11 @@ export function continued(...parts: Part[]): HTMLElement {
   return h('p', { className: 'readout-line cx-formula cx-continued' }, ...parts);
 }
 
+/** Room between two statements on one line (a space, widened). */
+export function gap(): HTMLElement {
+  return h('span', { className: 'cx-gap' }, ' ');
+}
+
 /** A superscript. */
 export function sup(...parts: Part[]): HTMLElement {
   return h('sup', {}, ...parts);
