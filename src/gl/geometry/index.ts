@@ -6,3 +6,4 @@ export * from './shapes';
 export * from './trace';
 export * from './gimbal';
 export { OBJ_MAX_BYTES, OBJ_MAX_TRIANGLES, parseObj, type ObjProblem, type ObjResult } from './obj';
+export { createLetterF, LETTER_F_BOXES } from './letter-f';
