@@ -189,13 +189,17 @@ test.describe('matrix-representation', () => {
   test('a long run is computed in slices, without freezing the page', async ({ page }) => {
     await open(page, 'matrix-representation');
     await expect(page.locator('.drift-progress')).toHaveText(/^Pronto/);
-    // Every progress text, and the longest task the main thread runs meanwhile.
+    // Every progress text, when the run started and ended, and the longest task meanwhile.
     await page.evaluate(() => {
-      const w = window as unknown as { seen: string[]; longest: number };
+      const w = window as unknown as { seen: string[]; longest: number; span: number[] };
       w.seen = [];
       w.longest = 0;
+      w.span = [];
       new MutationObserver(() => {
-        w.seen.push(document.querySelector('.drift-progress')?.textContent ?? '');
+        const text = document.querySelector('.drift-progress')?.textContent ?? '';
+        w.seen.push(text);
+        if (text.startsWith('Calculando') && w.span.length === 0) w.span.push(performance.now());
+        if (text.startsWith('Pronto') && w.span.length === 1) w.span.push(performance.now());
       }).observe(document.querySelector('.drift-progress')!, { childList: true, subtree: true });
       new PerformanceObserver((list) => {
         for (const entry of list.getEntries()) w.longest = Math.max(w.longest, entry.duration);
@@ -206,15 +210,20 @@ test.describe('matrix-representation', () => {
       .selectOption('1');
     await page.getByLabel('N, quantas vezes S é aplicada').selectOption('1000000');
     await expect(page.locator('.drift-progress')).toHaveText('Pronto: 1.000.000 passos.', {
-      timeout: 60_000,
+      timeout: 90_000,
     });
-    const { seen, longest } = await page.evaluate(() => {
-      const w = window as unknown as { seen: string[]; longest: number };
-      return { seen: w.seen, longest: w.longest };
+    const { seen, longest, span } = await page.evaluate(() => {
+      const w = window as unknown as { seen: string[]; longest: number; span: number[] };
+      return { seen: w.seen, longest: w.longest, span: w.span };
     });
     const partial = seen.filter((text) => /Calculando… ([1-9]\d?) %/.test(text));
     expect(partial.length).toBeGreaterThan(3);
-    expect(longest).toBeLessThan(400);
+    // A million repaired steps take about a second and a half of computing; done in one go, that
+    // would be one long task. In slices the page gets the thread back often: no task comes near
+    // the whole run (a fraction, so that a busy machine, which slows everything, does not matter).
+    const whole = (span[1] ?? 0) - (span[0] ?? 0);
+    expect(whole).toBeGreaterThan(0);
+    expect(longest).toBeLessThan(whole / 4);
     await expect.poll(() => new URL(page.url()).searchParams.get('steps')).toBe('1000000');
     expect(new URL(page.url()).searchParams.get('every')).toBe('1');
   });

@@ -8,12 +8,16 @@ import 'katex/dist/katex.min.css';
 import type { quat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import {
+  add,
   AXIS_COLORS,
   createAirplane,
+  cross,
   createSphere,
   createTube,
   createWireSphere,
   MeshBuilder,
+  scale,
+  sub,
   type Color,
   type Mesh,
   type Vec3,
@@ -26,7 +30,7 @@ import { formatAngle, formatNumber } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
-import { createStage, type StageLabel } from '../../ui/stage';
+import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { choice, defineState, number, subset } from '../../ui/url-state';
 import { Choice } from '../../ui/widgets/controls';
@@ -209,46 +213,30 @@ mountSlide((context) => {
   const pose: quat = new Float64Array(4);
   const at: quat = new Float64Array(4);
 
+  /** Faint world axes, slerp's axis n through the origin, and (dashed) the whole circle its nose moves on. */
   const guideLines = (): Mesh => {
     const lines = new MeshBuilder('lines');
     AXIS_COLORS.forEach((color, i) => {
-      const end: Vec3 = [0, 0, 0].map((_, k) => (k === i ? RADIUS * 1.3 : 0)) as unknown as Vec3;
+      const unit: Vec3 = [i === 0 ? 1 : 0, i === 1 ? 1 : 0, i === 2 ? 1 : 0];
       const faded: Color = [0.55 + 0.45 * color[0], 0.55 + 0.45 * color[1], 0.55 + 0.45 * color[2]];
-      lines.segment([0, 0, 0], end, faded);
+      lines.segment([0, 0, 0], scale(unit, RADIUS * 1.15), faded);
     });
-    // Slerp's axis n through the origin, and the whole circle its nose moves on.
-    const n: Vec3 = [axis[0] as number, axis[1] as number, axis[2] as number];
-    if (slerpAngle > 1e-9) {
-      const reach = RADIUS * 1.35;
-      lines.segment(
-        [-n[0] * reach, -n[1] * reach, -n[2] * reach],
-        [n[0] * reach, n[1] * reach, n[2] * reach],
-        [0.35, 0.35, 0.35],
-      );
-      const p0 = paths[0]?.trace;
-      if (p0) {
-        const p: Vec3 = [p0[0] as number, p0[1] as number, p0[2] as number];
-        const height = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
-        const center: Vec3 = [n[0] * height, n[1] * height, n[2] * height];
-        const u: Vec3 = [p[0] - center[0], p[1] - center[1], p[2] - center[2]];
-        const v: Vec3 = [
-          n[1] * u[2] - n[2] * u[1],
-          n[2] * u[0] - n[0] * u[2],
-          n[0] * u[1] - n[1] * u[0],
-        ];
-        const segments = 96;
-        const point = (k: number): Vec3 => {
-          const a = (2 * Math.PI * k) / segments;
-          return [0, 1, 2].map(
-            (i) =>
-              (center[i] as number) +
-              (u[i] as number) * Math.cos(a) +
-              (v[i] as number) * Math.sin(a),
-          ) as unknown as Vec3;
-        };
-        for (let k = 0; k < segments; k += 2)
-          lines.segment(point(k), point(k + 1), [0.45, 0.45, 0.45]);
-      }
+    const start = paths[0]?.trace;
+    if (slerpAngle > 1e-9 && start) {
+      const n: Vec3 = [axis[0] as number, axis[1] as number, axis[2] as number];
+      lines.segment(scale(n, -RADIUS * 1.35), scale(n, RADIUS * 1.35), [0.35, 0.35, 0.35]);
+      // The circle about n through A's nose point p: centre (n·p) n, spanned by u = p − centre, n × u.
+      const p: Vec3 = [start[0] as number, start[1] as number, start[2] as number];
+      const center = scale(n, p[0] * n[0] + p[1] * n[1] + p[2] * n[2]);
+      const u = sub(p, center);
+      const v = cross(n, u);
+      const segments = 96;
+      const point = (k: number): Vec3 => {
+        const a = (2 * Math.PI * k) / segments;
+        return add(center, add(scale(u, Math.cos(a)), scale(v, Math.sin(a))));
+      };
+      for (let k = 0; k < segments; k += 2)
+        lines.segment(point(k), point(k + 1), [0.45, 0.45, 0.45]);
     }
     return lines.build();
   };
@@ -373,14 +361,13 @@ mountSlide((context) => {
       labels.push({
         text: 'n',
         className: 'end-label faint',
-        at: () => Array.from(axis, (c) => c * RADIUS * 1.42) as unknown as Vec3,
+        at: () => scale([axis[0] as number, axis[1] as number, axis[2] as number], RADIUS * 1.42),
       });
-    (['x', 'y', 'z'] as const).forEach((name, i) =>
-      labels.push({
-        text: name.toUpperCase(),
-        className: `axis-${name} faint`,
-        at: () => [0, 1, 2].map((k) => (k === i ? RADIUS * 1.4 : 0)) as unknown as Vec3,
-      }),
+    labels.push(
+      ...axisLabels(RADIUS * 1.15).map((label) => ({
+        ...label,
+        className: `${label.className} faint`,
+      })),
     );
     // Each path's name where it strays farthest from slerp's (slerp's at its middle), outside.
     const slerpTrace = paths[0]?.trace;
@@ -423,9 +410,8 @@ mountSlide((context) => {
     const q = randomUnitQuat(new Float64Array(4), seededRandom(seed));
     const e = eulerFromQuat(new Float64Array(3), q, 'ZYX');
     // Whole degrees, so the link stays short and the sliders show round numbers.
-    return [0, 1, 2].map((i) =>
-      deg(Math.round(((e[i] as number) * 180) / Math.PI)),
-    ) as unknown as YawPitchRoll;
+    const whole = (i: number) => deg(Math.round(((e[i] as number) * 180) / Math.PI));
+    return [whole(0), whole(1), whole(2)];
   };
   const random = actionButton({ pt: 'A e B ao acaso', en: 'Random A and B' }, () =>
     pair.set(randomAngles(), randomAngles()),
