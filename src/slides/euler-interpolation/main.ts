@@ -369,28 +369,37 @@ mountSlide((context) => {
         className: `${label.className} faint`,
       })),
     );
-    // Each path's name where it strays farthest from slerp's (slerp's at its middle), outside.
+    // Each path's name where it strays farthest from slerp's (at the middle if it never does),
+    // just outside the sphere; names that would land on one another become one label, "A = B".
     const slerpTrace = paths[0]?.trace;
-    paths.forEach((info) => {
-      let index = (TRACE_POINTS - 1) / 2;
-      if (info.id !== 'slerp' && slerpTrace) {
-        let farthest = -1;
-        for (let k = 0; k < TRACE_POINTS; k++) {
-          const gap = Math.hypot(
-            (info.trace[3 * k] as number) - (slerpTrace[3 * k] as number),
-            (info.trace[3 * k + 1] as number) - (slerpTrace[3 * k + 1] as number),
-            (info.trace[3 * k + 2] as number) - (slerpTrace[3 * k + 2] as number),
-          );
-          if (gap > farthest + 1e-6) [farthest, index] = [gap, k];
-        }
+    const middle = (TRACE_POINTS - 1) / 2;
+    const groups: { ids: PathId[]; at: Vec3 }[] = [];
+    for (const info of paths) {
+      let index = middle;
+      let farthest = 0;
+      for (let k = 0; slerpTrace && k < TRACE_POINTS; k++) {
+        const gap = Math.hypot(
+          (info.trace[3 * k] as number) - (slerpTrace[3 * k] as number),
+          (info.trace[3 * k + 1] as number) - (slerpTrace[3 * k + 1] as number),
+          (info.trace[3 * k + 2] as number) - (slerpTrace[3 * k + 2] as number),
+        );
+        if (gap > farthest) [farthest, index] = [gap, k];
       }
+      if (farthest < 0.05) index = middle;
+      const at = point(info.trace, index, 1.15);
+      const near = groups.find((g) => Math.hypot(...sub(g.at, at)) < 0.15);
+      if (near) near.ids.push(info.id);
+      else groups.push({ ids: [info.id], at });
+    }
+    for (const { ids, at } of groups) {
+      const first = ids[0] as PathId;
       labels.push({
-        text: info.id,
+        text: ids.join(' = '),
         className: 'path-label',
-        color: COLORS[info.id],
-        at: () => point(info.trace, index, 1.1),
+        color: ids.length === 1 ? COLORS[first] : '#1d2126',
+        at: () => at,
       });
-    });
+    }
     stage?.setLabels(labels);
   }
 
@@ -572,29 +581,41 @@ mountSlide((context) => {
       slerpRow.dataset.originPlaneDistance = planeDistance(trace, n, 0).toExponential(2);
     }
     const between = Math.acos(Math.max(-1, Math.min(1, height)));
+    const onAxis = 1 - Math.abs(height) < 1e-9;
     slerpNote.textContent =
       slerpAngle < 1e-9
         ? t({ pt: 'A e B são a mesma orientação.', en: 'A and B are the same orientation.' })
-        : t(
-            {
-              pt: 'O slerp gira {angle} em torno de um só eixo fixo n = ({x}; {y}; {z}). O nariz faz {phi} com n, então percorre um arco de círculo em torno de n{great}.',
-              en: 'Slerp turns {angle} about one fixed axis n = ({x}, {y}, {z}). The nose makes {phi} with n, so it moves along an arc of a circle about n{great}.',
-            },
-            {
-              angle: formatAngle(slerpAngle),
-              x: formatNumber(n[0] as number, 3),
-              y: formatNumber(n[1] as number, 3),
-              z: formatNumber(n[2] as number, 3),
-              phi: formatAngle(between),
-              great:
-                Math.abs(height) < 1e-6
-                  ? t({ pt: ': um círculo máximo da esfera', en: ': a great circle of the sphere' })
-                  : t({
-                      pt: ' (um círculo máximo só se esse ângulo fosse 90°)',
-                      en: ' (a great circle only if that angle were 90°)',
-                    }),
-            },
-          );
+        : onAxis
+          ? t(
+              {
+                pt: 'O slerp gira {angle} em torno de um só eixo fixo, e o nariz está sobre esse eixo: ele fica parado enquanto o avião gira em volta dele.',
+                en: 'Slerp turns {angle} about one fixed axis, and the nose lies on that axis: it stays put while the airplane turns about it.',
+              },
+              { angle: formatAngle(slerpAngle) },
+            )
+          : t(
+              {
+                pt: 'O slerp gira {angle} em torno de um só eixo fixo n = ({x}; {y}; {z}). O nariz faz {phi} com n, então percorre um arco de círculo em torno de n{great}.',
+                en: 'Slerp turns {angle} about one fixed axis n = ({x}, {y}, {z}). The nose makes {phi} with n, so it moves along an arc of a circle about n{great}.',
+              },
+              {
+                angle: formatAngle(slerpAngle),
+                x: formatNumber(n[0] as number, 3),
+                y: formatNumber(n[1] as number, 3),
+                z: formatNumber(n[2] as number, 3),
+                phi: formatAngle(between),
+                great:
+                  Math.abs(height) < 1e-6
+                    ? t({
+                        pt: ': um círculo máximo da esfera',
+                        en: ': a great circle of the sphere',
+                      })
+                    : t({
+                        pt: ' (um círculo máximo só se esse ângulo fosse 90°)',
+                        en: ' (a great circle only if that angle were 90°)',
+                      }),
+              },
+            );
     orderNote.textContent = t({
       pt: 'Ângulos na ordem das letras da sequência; q = (q0; q1; q2; q3), o escalar primeiro, como na aula. “Giro total” soma os ângulos de cada passo do caminho; nenhum caminho de A a B gira menos que o slerp.',
       en: 'Angles in the order of the sequence’s letters; q = (q0, q1, q2, q3), scalar first, as in the lecture. “Total turn” adds up the angle of every step along the path; no path from A to B turns less than slerp.',

@@ -367,7 +367,8 @@ mountSlide((context) => {
       void rebuildPlot();
     },
   );
-  const progress = h('p', { className: 'readout-line drift-progress', role: 'status' });
+  // Not a live region: it changes at every slice. The end of a run is announced once, below.
+  const progress = h('p', { className: 'readout-line drift-progress' });
   const timing = h('p', { className: 'readout-caption' });
   const checkpointBody = h('tbody', {});
   const checkpointHead = [0, 1, 2].map(() => h('th', { scope: 'col' }));
@@ -448,6 +449,7 @@ mountSlide((context) => {
     while (!current.finished && performance.now() - begin < SLICE_MS) current.advance(2000);
     busy += performance.now() - begin;
     renderDrift();
+    if (current.finished) context.announce(`${progress.textContent ?? ''} ${tableSummary()}`);
     if (!current.finished) timer = window.setTimeout(slice, 0);
   }
 
@@ -511,6 +513,23 @@ mountSlide((context) => {
         curves.repaired.map((e) => Math.max(FLOOR, metricOf(e))),
       ]);
     }
+  }
+
+  /** The error at N, never repaired and repaired, for screen readers. */
+  function tableSummary(): string {
+    const last = checkpointBody.lastElementChild;
+    const cells = last ? Array.from(last.children, (cell) => cell.textContent ?? '') : [];
+    return t(
+      {
+        pt: '{metric} no fim: {raw} sem correção, {repaired} reortonormalizada.',
+        en: '{metric} at the end: {raw} never repaired, {repaired} re-orthonormalized.',
+      },
+      {
+        metric: t(METRIC_LABELS[values.metric as Metric]),
+        raw: cells[1] ?? '',
+        repaired: cells[2] ?? '',
+      },
+    );
   }
 
   /** The plot, rebuilt when the metric (its y label) changes; uPlot loads on first use. */
