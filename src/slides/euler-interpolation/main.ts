@@ -8,12 +8,16 @@ import 'katex/dist/katex.min.css';
 import type { quat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import {
+  add,
   AXIS_COLORS,
   createAirplane,
+  cross,
   createSphere,
   createTube,
   createWireSphere,
   MeshBuilder,
+  scale,
+  sub,
   type Color,
   type Mesh,
   type Vec3,
@@ -26,7 +30,7 @@ import { formatAngle, formatNumber } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
-import { createStage, type StageLabel } from '../../ui/stage';
+import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { choice, defineState, number, subset } from '../../ui/url-state';
 import { Choice } from '../../ui/widgets/controls';
@@ -209,46 +213,30 @@ mountSlide((context) => {
   const pose: quat = new Float64Array(4);
   const at: quat = new Float64Array(4);
 
+  /** Faint world axes, slerp's axis n through the origin, and (dashed) the whole circle its nose moves on. */
   const guideLines = (): Mesh => {
     const lines = new MeshBuilder('lines');
     AXIS_COLORS.forEach((color, i) => {
-      const end: Vec3 = [0, 0, 0].map((_, k) => (k === i ? RADIUS * 1.3 : 0)) as unknown as Vec3;
+      const unit: Vec3 = [i === 0 ? 1 : 0, i === 1 ? 1 : 0, i === 2 ? 1 : 0];
       const faded: Color = [0.55 + 0.45 * color[0], 0.55 + 0.45 * color[1], 0.55 + 0.45 * color[2]];
-      lines.segment([0, 0, 0], end, faded);
+      lines.segment([0, 0, 0], scale(unit, RADIUS * 1.15), faded);
     });
-    // Slerp's axis n through the origin, and the whole circle its nose moves on.
-    const n: Vec3 = [axis[0] as number, axis[1] as number, axis[2] as number];
-    if (slerpAngle > 1e-9) {
-      const reach = RADIUS * 1.35;
-      lines.segment(
-        [-n[0] * reach, -n[1] * reach, -n[2] * reach],
-        [n[0] * reach, n[1] * reach, n[2] * reach],
-        [0.35, 0.35, 0.35],
-      );
-      const p0 = paths[0]?.trace;
-      if (p0) {
-        const p: Vec3 = [p0[0] as number, p0[1] as number, p0[2] as number];
-        const height = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
-        const center: Vec3 = [n[0] * height, n[1] * height, n[2] * height];
-        const u: Vec3 = [p[0] - center[0], p[1] - center[1], p[2] - center[2]];
-        const v: Vec3 = [
-          n[1] * u[2] - n[2] * u[1],
-          n[2] * u[0] - n[0] * u[2],
-          n[0] * u[1] - n[1] * u[0],
-        ];
-        const segments = 96;
-        const point = (k: number): Vec3 => {
-          const a = (2 * Math.PI * k) / segments;
-          return [0, 1, 2].map(
-            (i) =>
-              (center[i] as number) +
-              (u[i] as number) * Math.cos(a) +
-              (v[i] as number) * Math.sin(a),
-          ) as unknown as Vec3;
-        };
-        for (let k = 0; k < segments; k += 2)
-          lines.segment(point(k), point(k + 1), [0.45, 0.45, 0.45]);
-      }
+    const start = paths[0]?.trace;
+    if (slerpAngle > 1e-9 && start) {
+      const n: Vec3 = [axis[0] as number, axis[1] as number, axis[2] as number];
+      lines.segment(scale(n, -RADIUS * 1.35), scale(n, RADIUS * 1.35), [0.35, 0.35, 0.35]);
+      // The circle about n through A's nose point p: centre (n·p) n, spanned by u = p − centre, n × u.
+      const p: Vec3 = [start[0] as number, start[1] as number, start[2] as number];
+      const center = scale(n, p[0] * n[0] + p[1] * n[1] + p[2] * n[2]);
+      const u = sub(p, center);
+      const v = cross(n, u);
+      const segments = 96;
+      const point = (k: number): Vec3 => {
+        const a = (2 * Math.PI * k) / segments;
+        return add(center, add(scale(u, Math.cos(a)), scale(v, Math.sin(a))));
+      };
+      for (let k = 0; k < segments; k += 2)
+        lines.segment(point(k), point(k + 1), [0.45, 0.45, 0.45]);
     }
     return lines.build();
   };
@@ -373,37 +361,45 @@ mountSlide((context) => {
       labels.push({
         text: 'n',
         className: 'end-label faint',
-        at: () => Array.from(axis, (c) => c * RADIUS * 1.42) as unknown as Vec3,
+        at: () => scale([axis[0] as number, axis[1] as number, axis[2] as number], RADIUS * 1.42),
       });
-    (['x', 'y', 'z'] as const).forEach((name, i) =>
-      labels.push({
-        text: name.toUpperCase(),
-        className: `axis-${name} faint`,
-        at: () => [0, 1, 2].map((k) => (k === i ? RADIUS * 1.4 : 0)) as unknown as Vec3,
-      }),
+    labels.push(
+      ...axisLabels(RADIUS * 1.15).map((label) => ({
+        ...label,
+        className: `${label.className} faint`,
+      })),
     );
-    // Each path's name where it strays farthest from slerp's (slerp's at its middle), outside.
+    // Each path's name where it strays farthest from slerp's (at the middle if it never does),
+    // just outside the sphere; names that would land on one another become one label, "A = B".
     const slerpTrace = paths[0]?.trace;
-    paths.forEach((info) => {
-      let index = (TRACE_POINTS - 1) / 2;
-      if (info.id !== 'slerp' && slerpTrace) {
-        let farthest = -1;
-        for (let k = 0; k < TRACE_POINTS; k++) {
-          const gap = Math.hypot(
-            (info.trace[3 * k] as number) - (slerpTrace[3 * k] as number),
-            (info.trace[3 * k + 1] as number) - (slerpTrace[3 * k + 1] as number),
-            (info.trace[3 * k + 2] as number) - (slerpTrace[3 * k + 2] as number),
-          );
-          if (gap > farthest + 1e-6) [farthest, index] = [gap, k];
-        }
+    const middle = (TRACE_POINTS - 1) / 2;
+    const groups: { ids: PathId[]; at: Vec3 }[] = [];
+    for (const info of paths) {
+      let index = middle;
+      let farthest = 0;
+      for (let k = 0; slerpTrace && k < TRACE_POINTS; k++) {
+        const gap = Math.hypot(
+          (info.trace[3 * k] as number) - (slerpTrace[3 * k] as number),
+          (info.trace[3 * k + 1] as number) - (slerpTrace[3 * k + 1] as number),
+          (info.trace[3 * k + 2] as number) - (slerpTrace[3 * k + 2] as number),
+        );
+        if (gap > farthest) [farthest, index] = [gap, k];
       }
+      if (farthest < 0.05) index = middle;
+      const at = point(info.trace, index, 1.15);
+      const near = groups.find((g) => Math.hypot(...sub(g.at, at)) < 0.15);
+      if (near) near.ids.push(info.id);
+      else groups.push({ ids: [info.id], at });
+    }
+    for (const { ids, at } of groups) {
+      const first = ids[0] as PathId;
       labels.push({
-        text: info.id,
+        text: ids.join(' = '),
         className: 'path-label',
-        color: COLORS[info.id],
-        at: () => point(info.trace, index, 1.1),
+        color: ids.length === 1 ? COLORS[first] : '#1d2126',
+        at: () => at,
       });
-    });
+    }
     stage?.setLabels(labels);
   }
 
@@ -423,9 +419,8 @@ mountSlide((context) => {
     const q = randomUnitQuat(new Float64Array(4), seededRandom(seed));
     const e = eulerFromQuat(new Float64Array(3), q, 'ZYX');
     // Whole degrees, so the link stays short and the sliders show round numbers.
-    return [0, 1, 2].map((i) =>
-      deg(Math.round(((e[i] as number) * 180) / Math.PI)),
-    ) as unknown as YawPitchRoll;
+    const whole = (i: number) => deg(Math.round(((e[i] as number) * 180) / Math.PI));
+    return [whole(0), whole(1), whole(2)];
   };
   const random = actionButton({ pt: 'A e B ao acaso', en: 'Random A and B' }, () =>
     pair.set(randomAngles(), randomAngles()),
@@ -586,29 +581,41 @@ mountSlide((context) => {
       slerpRow.dataset.originPlaneDistance = planeDistance(trace, n, 0).toExponential(2);
     }
     const between = Math.acos(Math.max(-1, Math.min(1, height)));
+    const onAxis = 1 - Math.abs(height) < 1e-9;
     slerpNote.textContent =
       slerpAngle < 1e-9
         ? t({ pt: 'A e B são a mesma orientação.', en: 'A and B are the same orientation.' })
-        : t(
-            {
-              pt: 'O slerp gira {angle} em torno de um só eixo fixo n = ({x}; {y}; {z}). O nariz faz {phi} com n, então percorre um arco de círculo em torno de n{great}.',
-              en: 'Slerp turns {angle} about one fixed axis n = ({x}, {y}, {z}). The nose makes {phi} with n, so it moves along an arc of a circle about n{great}.',
-            },
-            {
-              angle: formatAngle(slerpAngle),
-              x: formatNumber(n[0] as number, 3),
-              y: formatNumber(n[1] as number, 3),
-              z: formatNumber(n[2] as number, 3),
-              phi: formatAngle(between),
-              great:
-                Math.abs(height) < 1e-6
-                  ? t({ pt: ': um círculo máximo da esfera', en: ': a great circle of the sphere' })
-                  : t({
-                      pt: ' (um círculo máximo só se esse ângulo fosse 90°)',
-                      en: ' (a great circle only if that angle were 90°)',
-                    }),
-            },
-          );
+        : onAxis
+          ? t(
+              {
+                pt: 'O slerp gira {angle} em torno de um só eixo fixo, e o nariz está sobre esse eixo: ele fica parado enquanto o avião gira em volta dele.',
+                en: 'Slerp turns {angle} about one fixed axis, and the nose lies on that axis: it stays put while the airplane turns about it.',
+              },
+              { angle: formatAngle(slerpAngle) },
+            )
+          : t(
+              {
+                pt: 'O slerp gira {angle} em torno de um só eixo fixo n = ({x}; {y}; {z}). O nariz faz {phi} com n, então percorre um arco de círculo em torno de n{great}.',
+                en: 'Slerp turns {angle} about one fixed axis n = ({x}, {y}, {z}). The nose makes {phi} with n, so it moves along an arc of a circle about n{great}.',
+              },
+              {
+                angle: formatAngle(slerpAngle),
+                x: formatNumber(n[0] as number, 3),
+                y: formatNumber(n[1] as number, 3),
+                z: formatNumber(n[2] as number, 3),
+                phi: formatAngle(between),
+                great:
+                  Math.abs(height) < 1e-6
+                    ? t({
+                        pt: ': um círculo máximo da esfera',
+                        en: ': a great circle of the sphere',
+                      })
+                    : t({
+                        pt: ' (um círculo máximo só se esse ângulo fosse 90°)',
+                        en: ' (a great circle only if that angle were 90°)',
+                      }),
+              },
+            );
     orderNote.textContent = t({
       pt: 'Ângulos na ordem das letras da sequência; q = (q0; q1; q2; q3), o escalar primeiro, como na aula. “Giro total” soma os ângulos de cada passo do caminho; nenhum caminho de A a B gira menos que o slerp.',
       en: 'Angles in the order of the sequence’s letters; q = (q0, q1, q2, q3), scalar first, as in the lecture. “Total turn” adds up the angle of every step along the path; no path from A to B turns less than slerp.',
