@@ -193,7 +193,11 @@ mountSlide((context) => {
         h(
           'tr',
           {},
-          h('th', { scope: 'col' }, ''),
+          h(
+            'th',
+            { scope: 'col' },
+            h('span', { className: 'visually-hidden' }, t({ pt: 'número', en: 'number' })),
+          ),
           headerCell({ pt: 'comprimento', en: 'length' }),
           headerCell({ pt: 'ângulo', en: 'angle' }),
         ),

@@ -41,6 +41,7 @@ import {
   continued,
   factor,
   formula,
+  notableAngle,
   num,
   toneName,
   gap,
@@ -286,16 +287,21 @@ mountSlide((context) => {
   const restart = button({ pt: 'Voltar a c¹', en: 'Back to c¹' }, 'restart-c', () => setPower(1));
   const powerNote = h('p', { className: 'power-note', 'aria-live': 'off' });
   const examples = exampleButtons({ pt: 'Exemplos de c:', en: 'Examples of c:' }, [
+    { label: () => `i = e^(i·${notableAngle(90, 'π/2')})`, apply: () => example(deg(90), 1, 1) },
     {
-      label: { pt: 'i (90°)', en: 'i (90°)' },
-      apply: () => example(deg(90), 1, 1),
-    },
-    {
-      label: { pt: 'e^(i·72°): 5 passos dão a volta', en: 'e^(i·72°): 5 steps go round' },
+      label: () =>
+        t({
+          pt: `e^(i·${notableAngle(72, '2π/5')}): 5 passos dão a volta`,
+          en: `e^(i·${notableAngle(72, '2π/5')}): 5 steps go round`,
+        }),
       apply: () => example(deg(72), 1, 5),
     },
     {
-      label: { pt: '0,9 e^(i·40°): espiral', en: '0.9 e^(i·40°): a spiral' },
+      label: () =>
+        t({
+          pt: `0,9 e^(i·${notableAngle(40, '2π/9')}): espiral`,
+          en: `0.9 e^(i·${notableAngle(40, '2π/9')}): a spiral`,
+        }),
       apply: () => example(deg(40), 0.9, 8),
     },
   ]);

@@ -10,7 +10,7 @@ import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';
 import { heading } from '../../ui/localized';
-import { getUnits, onPreferencesChange } from '../../ui/preferences';
+import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { t } from '../../ui/strings';
 import { angle, defineState, number, settle } from '../../ui/url-state';
@@ -28,6 +28,7 @@ import {
   sup,
   toneName,
   gap,
+  notableAngle,
 } from '../../ui/widgets/complex-readouts';
 import { PlayPause } from '../../ui/widgets/controls';
 
@@ -190,7 +191,7 @@ mountSlide((context) => {
   });
   // In radians the buttons say π/2 and π, as the formulas do.
   const notable = (degrees: number, radians: string) => () =>
-    `φ = ${getUnits() === 'deg' ? `${String(degrees).replace('-', '−')}°` : radians}`;
+    `φ = ${notableAngle(degrees, radians)}`;
   const examples = exampleButtons({ pt: 'Ângulos notáveis:', en: 'Notable angles:' }, [
     { label: notable(0, '0'), apply: () => at(0) },
     { label: notable(90, 'π/2'), apply: () => at(deg(90)) },

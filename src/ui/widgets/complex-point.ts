@@ -9,6 +9,7 @@ import { t, type Bilingual } from '../strings';
 import { onPreferencesChange } from '../preferences';
 import { ComplexFields } from './complex-fields';
 import type { PlaneHandle } from './complex-plane';
+import { withSuperscripts } from './complex-readouts';
 
 /** What a drag or a key gives is rounded to this (tidy numbers to read). */
 export const DRAG_STEP = 0.01;
@@ -69,7 +70,10 @@ export function complexPoint(options: ComplexPointOptions): ComplexPoint {
   return { handle, fields };
 }
 
-/** A row of buttons that each set the demo to an example (as real buttons, in both languages). */
+/**
+ * A row of buttons that each set the demo to an example (as real buttons, in both languages; a label
+ * may be a function, asked again when the language or units change, and `^(…)` is a superscript).
+ */
 export function exampleButtons(
   caption: Bilingual,
   examples: readonly {
@@ -86,8 +90,11 @@ export function exampleButtons(
   const render = () => {
     title.textContent = t(caption);
     for (const { button, label } of buttons)
-      button.textContent =
-        typeof label === 'string' ? label : typeof label === 'function' ? label() : t(label);
+      button.replaceChildren(
+        ...withSuperscripts(
+          typeof label === 'string' ? label : typeof label === 'function' ? label() : t(label),
+        ),
+      );
   };
   render();
   const unsubscribe = onPreferencesChange(render);

@@ -7,6 +7,7 @@ import type { Complex } from '../complex-text';
 import { formatComplex } from '../complex-text';
 import { h } from '../dom';
 import { formatAngle, formatNumber } from '../format';
+import { getUnits } from '../preferences';
 import { t } from '../strings';
 
 type Part = Node | string;
@@ -108,4 +109,9 @@ export function withSuperscripts(text: string): Part[] {
   }
   if (rest) parts.push(rest);
   return parts;
+}
+
+/** A notable angle in the reader's units, as people write it: 90° or π/2 (`radians` is that text). */
+export function notableAngle(degrees: number, radians: string): string {
+  return getUnits() === 'deg' ? `${String(degrees).replace('-', '−')}°` : radians;
 }
