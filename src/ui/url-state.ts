@@ -474,39 +474,34 @@ export function quaternion(options: { default: QuatTuple }): Field<QuatTuple> {
 }
 
 /**
- * Three numbers, `x,y,z` in the URL; each component clamped to [min, max] (default unbounded).
- * With `step`, written with as many decimals as the step has, else exactly.
+ * A fixed count of numbers, comma-separated in the URL; each component clamped to [min, max]
+ * (default unbounded). With `step`, written with as many decimals as the step has, else exactly.
  */
-export function vector3(options: {
-  default: Vec3Tuple;
-  min?: number;
-  max?: number;
-  step?: number;
-}): Field<Vec3Tuple> {
+function tupleField<T extends readonly number[]>(
+  type: 'vector3' | 'complex',
+  count: number,
+  options: { default: T; min?: number; max?: number; step?: number },
+  describe: (range: Bilingual | undefined) => Bilingual,
+): Field<T> {
   const min = options.min ?? -Infinity;
   const max = options.max ?? Infinity;
-  checkBounds(min, max, 'vector3');
-  const valid = (v: unknown): v is Vec3Tuple =>
-    isFiniteTuple(v, 3) && v.every((c) => c >= min && c <= max);
-  checkDefault(valid(options.default), 'vector3', options.default);
-  const [d0, d1, d2] = options.default;
-  const fallback: Vec3Tuple = [d0 + 0, d1 + 0, d2 + 0];
+  checkBounds(min, max, type);
+  const valid = (v: unknown): v is T =>
+    isFiniteTuple(v, count) && v.every((c) => c >= min && c <= max);
+  checkDefault(valid(options.default), type, options.default);
+  const fallback = options.default.map((c) => c + 0) as unknown as T;
   const decimals = options.step === undefined ? undefined : decimalsOf(options.step);
   const one = (x: number) => (decimals === undefined ? formatExact(x) : formatDecimal(x, decimals));
-  const format = (v: Vec3Tuple) => v.map(one).join(',');
+  const format = (v: T) => v.map(one).join(',');
   const range = rangeText(min, max);
-  const expected: Bilingual = {
-    pt: `três números x,y,z separados por vírgulas${range ? `, cada um ${range.pt}` : ''}`,
-    en: `three comma-separated numbers x,y,z${range ? `, each ${range.en}` : ''}`,
-  };
+  const expected = describe(range);
   return {
-    type: 'vector3',
+    type,
     default: fallback,
     decode(raw, key) {
-      const v = readComponents(raw, 3);
+      const v = readComponents(raw, count);
       if (!v) return invalid(raw, key, expected, format(fallback));
-      const [x = 0, y = 0, z = 0] = v;
-      const value: Vec3Tuple = [clamp(x, min, max), clamp(y, min, max), clamp(z, min, max)];
+      const value = v.map((c) => clamp(c, min, max)) as unknown as T;
       if (!range || value.every((c, i) => c === v[i])) return { ok: true, value };
       return {
         ok: true,
@@ -522,6 +517,22 @@ export function vector3(options: {
 }
 
 /**
+ * Three numbers, `x,y,z` in the URL; each component clamped to [min, max] (default unbounded).
+ * With `step`, written with as many decimals as the step has, else exactly.
+ */
+export function vector3(options: {
+  default: Vec3Tuple;
+  min?: number;
+  max?: number;
+  step?: number;
+}): Field<Vec3Tuple> {
+  return tupleField('vector3', 3, options, (range) => ({
+    pt: `três números x,y,z separados por vírgulas${range ? `, cada um ${range.pt}` : ''}`,
+    en: `three comma-separated numbers x,y,z${range ? `, each ${range.en}` : ''}`,
+  }));
+}
+
+/**
  * A complex number a + bi, `a,b` in the URL; each part clamped to [min, max] (default unbounded).
  * With `step`, written with as many decimals as the step has, else exactly.
  */
@@ -531,41 +542,10 @@ export function complex(options: {
   max?: number;
   step?: number;
 }): Field<ComplexTuple> {
-  const min = options.min ?? -Infinity;
-  const max = options.max ?? Infinity;
-  checkBounds(min, max, 'complex');
-  const valid = (z: unknown): z is ComplexTuple =>
-    isFiniteTuple(z, 2) && z.every((c) => c >= min && c <= max);
-  checkDefault(valid(options.default), 'complex', options.default);
-  const fallback: ComplexTuple = [options.default[0] + 0, options.default[1] + 0];
-  const decimals = options.step === undefined ? undefined : decimalsOf(options.step);
-  const one = (x: number) => (decimals === undefined ? formatExact(x) : formatDecimal(x, decimals));
-  const format = (z: ComplexTuple) => z.map(one).join(',');
-  const range = rangeText(min, max);
-  const expected: Bilingual = {
+  return tupleField('complex', 2, options, (range) => ({
     pt: `dois números a,b (para a + bi) separados por vírgula${range ? `, cada um ${range.pt}` : ''}`,
     en: `two comma-separated numbers a,b (for a + bi)${range ? `, each ${range.en}` : ''}`,
-  };
-  return {
-    type: 'complex',
-    default: fallback,
-    decode(raw, key) {
-      const z = readComponents(raw, 2);
-      if (!z) return invalid(raw, key, expected, format(fallback));
-      const [a = 0, b = 0] = z;
-      const value: ComplexTuple = [clamp(a, min, max), clamp(b, min, max)];
-      if (!range || value.every((c, i) => c === z[i])) return { ok: true, value };
-      return {
-        ok: true,
-        value,
-        kind: 'clamped',
-        message: clampedMessage(raw, key, range, { pt: format(value), en: format(value) }),
-      };
-    },
-    encode(value) {
-      return format(valid(value) ? value : fallback);
-    },
-  };
+  }));
 }
 
 /**

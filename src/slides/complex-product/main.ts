@@ -10,13 +10,12 @@ import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';
 import { heading } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { t, type Bilingual } from '../../ui/strings';
 import { boolean, complex, defineState } from '../../ui/url-state';
 import { Toggle } from '../../ui/widgets/controls';
 import { ComplexPlane, rgba, TONES, type Complex } from '../../ui/widgets/complex-plane';
-import { complexPoint, exampleButtons, TYPED_STEP } from '../../ui/widgets/complex-point';
+import { exampleButtons, pointsZW, refreshCycle, TYPED_STEP } from '../../ui/widgets/complex-point';
 import {
   angleSum,
   complexText,
@@ -44,32 +43,11 @@ mountSlide((context) => {
   const compute = () => complexMultiply(product, values.z, values.w);
   compute();
 
-  const z = complexPoint({
-    id: 'z',
-    name: 'z',
-    tone: TONES.z,
-    label: { pt: 'Ponto z', en: 'Point z' },
-    legend: 'z = r e^(iφ)',
+  const { z, w } = pointsZW(values, {
     maxPart: MAX_PART,
-    get: () => values.z,
-    set: (value) => {
-      values.z = value;
-      changed();
-    },
-  });
-  const w = complexPoint({
-    id: 'w',
-    name: 'w',
-    tone: TONES.w,
-    label: { pt: 'Ponto w', en: 'Point w' },
-    legend: 'w = s e^(iθ)',
-    polarNames: ['s', 'θ'],
-    maxPart: MAX_PART,
-    get: () => values.w,
-    set: (value) => {
-      values.w = value;
-      changed();
-    },
+    legends: ['z = r e^(iφ)', 'w = s e^(iθ)'],
+    wPolarNames: ['s', 'θ'],
+    changed: () => changed(),
   });
 
   const plane = new ComplexPlane(context.stage, {
@@ -252,21 +230,14 @@ mountSlide((context) => {
     );
   }
 
+  const cycle = refreshCycle(() => url.save(), render, plane);
   function changed(): void {
-    url.save();
-    render(true);
-    plane.requestRender();
+    cycle.changed();
   }
-
-  const unsubscribe = onPreferencesChange(() => {
-    render();
-    plane.requestRender();
-  });
-  render(true);
 
   return {
     dispose() {
-      unsubscribe();
+      cycle.dispose();
       plane.dispose();
       z.fields.dispose();
       w.fields.dispose();

@@ -21,7 +21,6 @@ import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';
 import { heading } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { t, type Bilingual } from '../../ui/strings';
 import { angle, boolean, defineState, integer, number, settle } from '../../ui/url-state';
@@ -35,7 +34,7 @@ import {
   type Complex,
   type PlaneHandle,
 } from '../../ui/widgets/complex-plane';
-import { exampleButtons } from '../../ui/widgets/complex-point';
+import { exampleButtons, refreshCycle } from '../../ui/widgets/complex-point';
 import {
   complexText,
   continued,
@@ -417,26 +416,19 @@ mountSlide((context) => {
     );
   }
 
+  const cycle = refreshCycle(() => url.save(), render, plane);
   function changed(): void {
     // Any change ends a turn under way: the picture shows the state as it now is.
     cancelAnimationFrame(tween);
     tween = 0;
     shownPower = values.n;
-    url.save();
-    render(true);
-    plane.requestRender();
+    cycle.changed();
   }
-
-  const unsubscribe = onPreferencesChange(() => {
-    render();
-    plane.requestRender();
-  });
-  render(true);
 
   return {
     dispose() {
       cancelAnimationFrame(tween);
-      unsubscribe();
+      cycle.dispose();
       plane.dispose();
       slider.dispose();
       free.dispose();

@@ -10,14 +10,13 @@ import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';
 import { heading } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { t } from '../../ui/strings';
 import { angle, defineState, number, settle } from '../../ui/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { ComplexFields } from '../../ui/widgets/complex-fields';
 import { ComplexPlane, rgba, TONES, type PlaneHandle } from '../../ui/widgets/complex-plane';
-import { DRAG_STEP, exampleButtons } from '../../ui/widgets/complex-point';
+import { DRAG_STEP, exampleButtons, refreshCycle } from '../../ui/widgets/complex-point';
 import {
   complexText,
   continued,
@@ -269,23 +268,16 @@ mountSlide((context) => {
     );
   }
 
+  const cycle = refreshCycle(() => url.save(), render, plane);
   function changed(): void {
-    url.save();
-    render(true);
-    plane.requestRender();
+    cycle.changed();
   }
-
-  const unsubscribe = onPreferencesChange(() => {
-    render();
-    plane.requestRender();
-  });
-  render(true);
 
   return {
     dispose() {
       cancelAnimationFrame(playing);
       playing = 0;
-      unsubscribe();
+      cycle.dispose();
       plane.dispose();
       slider.dispose();
       play.dispose();

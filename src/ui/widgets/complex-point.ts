@@ -8,7 +8,7 @@ import { h } from '../dom';
 import { t, type Bilingual } from '../strings';
 import { onPreferencesChange } from '../preferences';
 import { ComplexFields } from './complex-fields';
-import type { PlaneHandle } from './complex-plane';
+import { TONES, type ComplexPlane, type PlaneHandle } from './complex-plane';
 import { withSuperscripts } from './complex-readouts';
 
 /** What a drag or a key gives is rounded to this (tidy numbers to read). */
@@ -105,4 +105,61 @@ export function exampleButtons(
     h('div', { className: 'button-row' }, ...buttons.map((b) => b.button)),
   );
   return { element, dispose: unsubscribe };
+}
+
+/** The points z and w that the sum and product slides offer, kept in `values.z` and `values.w`. */
+export function pointsZW(
+  values: { z: Complex; w: Complex },
+  options: {
+    readonly maxPart: number;
+    /** The two groups of fields' legends, e.g. 'z = a + bi' and 'w = c + di'. */
+    readonly legends: readonly [string, string];
+    /** The names of w's length and angle (r and φ unless said). */
+    readonly wPolarNames?: readonly [string, string];
+    readonly changed: () => void;
+  },
+): { readonly z: ComplexPoint; readonly w: ComplexPoint } {
+  const point = (id: 'z' | 'w', tone: string, legend: string, label: Bilingual) =>
+    complexPoint({
+      id,
+      name: id,
+      tone,
+      label,
+      legend,
+      ...(id === 'w' && options.wPolarNames ? { polarNames: options.wPolarNames } : {}),
+      maxPart: options.maxPart,
+      get: () => values[id],
+      set: (value) => {
+        values[id] = value;
+        options.changed();
+      },
+    });
+  return {
+    z: point('z', TONES.z, options.legends[0], { pt: 'Ponto z', en: 'Point z' }),
+    w: point('w', TONES.w, options.legends[1], { pt: 'Ponto w', en: 'Point w' }),
+  };
+}
+
+/**
+ * A demo's refresh cycle: `changed()` after the reader changed something saves the URL and redraws
+ * the readouts (rewriting the fields) and the plane; a change of language or units redraws too.
+ */
+export function refreshCycle(
+  save: () => void,
+  render: (force: boolean) => void,
+  plane: ComplexPlane,
+): { changed(): void; dispose(): void } {
+  const unsubscribe = onPreferencesChange(() => {
+    render(false);
+    plane.requestRender();
+  });
+  render(true);
+  return {
+    changed() {
+      save();
+      render(true);
+      plane.requestRender();
+    },
+    dispose: unsubscribe,
+  };
 }
