@@ -21,7 +21,6 @@ import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';
 import { heading } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { t, type Bilingual } from '../../ui/strings';
 import { angle, boolean, defineState, integer, number, settle } from '../../ui/url-state';
@@ -35,12 +34,13 @@ import {
   type Complex,
   type PlaneHandle,
 } from '../../ui/widgets/complex-plane';
-import { exampleButtons } from '../../ui/widgets/complex-point';
+import { exampleButtons, refreshCycle } from '../../ui/widgets/complex-point';
 import {
   complexText,
   continued,
   factor,
   formula,
+  notableAngle,
   num,
   toneName,
   gap,
@@ -286,16 +286,21 @@ mountSlide((context) => {
   const restart = button({ pt: 'Voltar a c¹', en: 'Back to c¹' }, 'restart-c', () => setPower(1));
   const powerNote = h('p', { className: 'power-note', 'aria-live': 'off' });
   const examples = exampleButtons({ pt: 'Exemplos de c:', en: 'Examples of c:' }, [
+    { label: () => `i = e^(i·${notableAngle(90, 'π/2')})`, apply: () => example(deg(90), 1, 1) },
     {
-      label: { pt: 'i (90°)', en: 'i (90°)' },
-      apply: () => example(deg(90), 1, 1),
-    },
-    {
-      label: { pt: 'e^(i·72°): 5 passos dão a volta', en: 'e^(i·72°): 5 steps go round' },
+      label: () =>
+        t({
+          pt: `e^(i·${notableAngle(72, '2π/5')}): 5 passos dão a volta`,
+          en: `e^(i·${notableAngle(72, '2π/5')}): 5 steps go round`,
+        }),
       apply: () => example(deg(72), 1, 5),
     },
     {
-      label: { pt: '0,9 e^(i·40°): espiral', en: '0.9 e^(i·40°): a spiral' },
+      label: () =>
+        t({
+          pt: `0,9 e^(i·${notableAngle(40, '2π/9')}): espiral`,
+          en: `0.9 e^(i·${notableAngle(40, '2π/9')}): a spiral`,
+        }),
       apply: () => example(deg(40), 0.9, 8),
     },
   ]);
@@ -411,26 +416,19 @@ mountSlide((context) => {
     );
   }
 
+  const cycle = refreshCycle(() => url.save(), render, plane);
   function changed(): void {
     // Any change ends a turn under way: the picture shows the state as it now is.
     cancelAnimationFrame(tween);
     tween = 0;
     shownPower = values.n;
-    url.save();
-    render(true);
-    plane.requestRender();
+    cycle.changed();
   }
-
-  const unsubscribe = onPreferencesChange(() => {
-    render();
-    plane.requestRender();
-  });
-  render(true);
 
   return {
     dispose() {
       cancelAnimationFrame(tween);
-      unsubscribe();
+      cycle.dispose();
       plane.dispose();
       slider.dispose();
       free.dispose();
