@@ -112,7 +112,7 @@ export function createModelStage(
     {
       azimuth: deg(-60),
       elevation: deg(22),
-      distance: 4.6 + 2.4 * models.length,
+      distance: 3.8 + 2.2 * models.length,
       target: [0, 0, 0],
       ...camera,
     },
@@ -137,7 +137,7 @@ export function createModelStage(
         className: 'panel-label',
         at: () => {
           const c = centres[i] as [number, number, number];
-          return [c[0], c[1], c[2] + axisLength + 0.45];
+          return [c[0], c[1], c[2] + axisLength + 0.7];
         },
       },
       ...LETTERS.map((letter, k) => ({

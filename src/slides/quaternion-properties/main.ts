@@ -14,7 +14,7 @@ import { formatNumber } from '../../ui/format';
 import { heading, legend, paragraph } from '../../ui/localized';
 import { createModelStage } from '../../ui/model-stage';
 import { onPreferencesChange } from '../../ui/preferences';
-import { formatQuaternion } from '../../ui/quaternion-text';
+import { formatQuaternion, formatVector } from '../../ui/quaternion-text';
 import { mountSlide } from '../../ui/shell';
 import { t, type Bilingual } from '../../ui/strings';
 import { defineState, integer, number, quaternion, type QuatTuple } from '../../ui/url-state';
@@ -100,6 +100,8 @@ mountSlide((context) => {
       (p[2] as number) * (q[0] as number) - (p[0] as number) * (q[2] as number),
       (p[0] as number) * (q[1] as number) - (p[1] as number) * (q[0] as number),
     ];
+    const twice = cross.map((c) => 2 * c);
+    const direct = mul(conjugate(q4(), p), conjugate(q4(), q));
     const commute = Math.hypot(...cross) <= 1e-12 * Math.max(1, quatLength(p) * length);
     checks = [
       {
@@ -116,8 +118,8 @@ mountSlide((context) => {
               en: 'Here they commute: the vector parts of p and q are parallel (p × q = 0).',
             }
           : {
-              pt: 'Diferem por pq − qp = ⟨0, 2 p × q⟩.',
-              en: 'They differ by pq − qp = ⟨0, 2 p × q⟩.',
+              pt: `Diferem por pq − qp = ⟨0, 2 p × q⟩ = ⟨0, ${formatVector(twice, 4, 'pt')}⟩.`,
+              en: `They differ by pq − qp = ⟨0, 2 p × q⟩ = ⟨0, ${formatVector(twice, 4, 'en')}⟩.`,
             },
       },
       {
@@ -188,8 +190,8 @@ mountSlide((context) => {
         holds: true,
         note: qInverse
           ? {
-              pt: `q⁻¹ = ⟨q₀, −v⟩ / |q|² = ${formatQuaternion(qInverse, 4)}`,
-              en: `q⁻¹ = ⟨q₀, −v⟩ / |q|² = ${formatQuaternion(qInverse, 4)}`,
+              pt: `q⁻¹ = ⟨q₀, −v⟩ / |q|² = ${formatQuaternion(qInverse, 4, 'pt')}`,
+              en: `q⁻¹ = ⟨q₀, −v⟩ / |q|² = ${formatQuaternion(qInverse, 4, 'en')}`,
             }
           : {
               pt: 'q = 0 não tem inversa (|q|² = 0).',
@@ -214,8 +216,8 @@ mountSlide((context) => {
         ],
         holds: true,
         note: {
-          pt: `Na ordem direta não: p* q* = ${formatQuaternion(mul(conjugate(q4(), p), conjugate(q4(), q)))}.`,
-          en: `Not in the same order: p* q* = ${formatQuaternion(mul(conjugate(q4(), p), conjugate(q4(), q)))}.`,
+          pt: `Na ordem direta não: p* q* = ${formatQuaternion(direct, 4, 'pt')}.`,
+          en: `Not in the same order: p* q* = ${formatQuaternion(direct, 4, 'en')}.`,
         },
       },
     ];
