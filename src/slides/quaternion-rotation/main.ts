@@ -117,7 +117,7 @@ mountSlide((context) => {
         glass.setup(gl);
         for (const marker of markers) marker.setup(gl);
         airplane = createGpuMesh(gl, createAirplane());
-        worldAxes = createGpuMesh(gl, createAxisLines(RADIUS + 0.3));
+        worldAxes = createGpuMesh(gl, createAxisLines(RADIUS + 0.2));
         arrows = HANDLE_COLORS.map((color) =>
           createGpuMesh(
             gl,
@@ -160,10 +160,10 @@ mountSlide((context) => {
         for (const arrow of arrows) arrow.dispose();
       },
     },
-    { azimuth: deg(-35), elevation: deg(22), distance: 7, target: [0, 0, 0] },
+    { azimuth: deg(-35), elevation: deg(22), distance: 7.3, target: [0, 0, 0] },
   );
   const labels: StageLabel[] = [
-    ...axisLabels(RADIUS + 0.3).map((l) => ({ ...l, className: `${l.className} faint` })),
+    ...axisLabels(RADIUS + 0.2).map((l) => ({ ...l, className: `${l.className} faint` })),
     ...axes.map((axis, i) => ({
       text: i === 0 ? 'a₁' : 'a₂',
       className: i === 0 ? 'handle-a' : 'handle-b',

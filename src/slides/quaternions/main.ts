@@ -134,7 +134,7 @@ mountSlide((context) => {
         axis: currentAxis,
       },
     ],
-    { axisLength: 1.3, camera: { distance: 6.4, azimuth: (-50 * Math.PI) / 180 } },
+    { axisLength: 1.3, camera: { distance: 7.4, azimuth: (-50 * Math.PI) / 180 } },
   );
 
   // ——— The table ———

@@ -151,7 +151,7 @@ mountSlide((context) => {
         for (const marker of [...markers, travelling]) marker.setup(gl);
         cube = createGpuMesh(gl, createCube(1));
         airplane = createGpuMesh(gl, createAirplane());
-        worldAxes = createGpuMesh(gl, createAxisLines(RADIUS + 0.3));
+        worldAxes = createGpuMesh(gl, createAxisLines(RADIUS + 0.2));
         circle = createGpuMesh(gl, createGreatCircle([0, 0, 1], RADIUS * 1.004, HIGHLIGHT, 128));
         axisArrow = createGpuMesh(
           gl,
@@ -204,7 +204,7 @@ mountSlide((context) => {
   const arcMiddle = new Float64Array(3);
   const half = new Float64Array(4);
   const fixedLabels: StageLabel[] = [
-    ...axisLabels(RADIUS + 0.3).map((l) => ({ ...l, className: `${l.className} faint` })),
+    ...axisLabels(RADIUS + 0.2).map((l) => ({ ...l, className: `${l.className} faint` })),
     { text: 'P', className: 'handle-a', at: () => scaled(p, RADIUS) },
     { text: 'P′', className: 'handle-b', at: () => scaled(pPrime, RADIUS) },
   ];
