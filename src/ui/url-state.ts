@@ -546,7 +546,6 @@ export function quaternion(options: {
 }
 
 /**
-<<<<<<< HEAD
  * A direction (a unit 3-vector, such as a rotation axis), `x,y,z` in the URL with 6 decimals. Read
  * values are normalized (a 'normalized' notice unless the length was within 1e-5 of 1); the zero
  * vector is invalid.
@@ -641,12 +640,8 @@ function anyQuaternion(options: {
 }
 
 /**
- * Three numbers, `x,y,z` in the URL; each component clamped to [min, max] (default unbounded).
- * With `step`, written with as many decimals as the step has, else exactly.
-=======
  * A fixed count of numbers, comma-separated in the URL; each component clamped to [min, max]
  * (default unbounded). With `step`, written with as many decimals as the step has, else exactly.
->>>>>>> slides-complex
  */
 function tupleField<T extends readonly number[]>(
   type: 'vector3' | 'complex',
