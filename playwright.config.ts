@@ -12,6 +12,10 @@ export default defineConfig({
   workers: 2,
   forbidOnly: !!process.env.CI,
   retries: 0,
+  // SwiftShader on two cores: a slide's walk (axe included) can take tens of seconds. These are
+  // tolerances for a slow machine, not speed checks (speed is measured by `npm run bench`).
+  timeout: 120_000,
+  expect: { timeout: 15_000 },
   reporter: process.env.CI ? [['list']] : [['list'], ['html', { open: 'never' }]],
   use: {
     baseURL: `http://localhost:${port}/`,
