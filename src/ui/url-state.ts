@@ -507,42 +507,26 @@ export function quaternion(options: {
 }): Field<QuatTuple> {
   checkDefault(isFiniteTuple(options.default, 4), 'quaternion', options.default);
   if (options.unit === false) return anyQuaternion(options);
-  const fallback = unitTuple(options.default);
-  if (!fallback) throw new RangeError('quaternion: the default must not be the zero quaternion.');
-  const decimals = options.decimals ?? QUAT_DECIMALS;
-  const format = (q: QuatTuple) => q.map((c) => formatDecimal(c, decimals)).join(',');
-  const expected = {
-    pt: 'quatro números x,y,z,w separados por vírgulas',
-    en: 'four comma-separated numbers x,y,z,w',
-  };
-  return {
+  return unitField({
     type: 'quaternion',
-    default: fallback,
-    decode(raw, key) {
-      const q = readComponents(raw, 4);
-      if (!q) return invalid(raw, key, expected, format(fallback));
-      const unit = unitTuple(q);
-      if (!unit)
-        return invalid(raw, key, expected, format(fallback), {
-          pt: ' O quatérnio zero não representa nenhuma rotação.',
-          en: ' The zero quaternion is not a rotation.',
-        });
-      const length = Math.hypot(...q);
-      if (Math.abs(length - 1) <= UNIT_TOLERANCE) return { ok: true, value: unit };
-      return {
-        ok: true,
-        value: unit,
-        kind: 'normalized',
-        message: {
-          pt: `O quatérnio ${quote(raw)} do parâmetro "${key}" não tinha norma 1 (tinha ${show(length).pt}) e foi normalizado.`,
-          en: `The quaternion ${quote(raw)} of parameter "${key}" did not have unit length (it had ${show(length).en}) and was normalized.`,
-        },
-      };
+    count: 4,
+    default: options.default,
+    decimals: options.decimals ?? QUAT_DECIMALS,
+    unit: unitTuple,
+    expected: {
+      pt: 'quatro números x,y,z,w separados por vírgulas',
+      en: 'four comma-separated numbers x,y,z,w',
     },
-    encode(value) {
-      return format((isFiniteTuple(value, 4) && unitTuple(value)) || fallback);
+    zero: {
+      pt: ' O quatérnio zero não representa nenhuma rotação.',
+      en: ' The zero quaternion is not a rotation.',
     },
-  };
+    normalized: (raw, key, length) => ({
+      pt: `O quatérnio ${quote(raw)} do parâmetro "${key}" não tinha norma 1 (tinha ${show(length).pt}) e foi normalizado.`,
+      en: `The quaternion ${quote(raw)} of parameter "${key}" did not have unit length (it had ${show(length).en}) and was normalized.`,
+    }),
+    defaultError: 'quaternion: the default must not be the zero quaternion.',
+  });
 }
 
 /**
@@ -551,46 +535,64 @@ export function quaternion(options: {
  * vector is invalid.
  */
 export function direction(options: { default: Vec3Tuple }): Field<Vec3Tuple> {
-  const unit = (v: readonly number[]): Vec3Tuple | undefined => {
-    const [x = 0, y = 0, z = 0] = v;
-    const length = Math.hypot(x, y, z);
-    if (!(length > 0) || !Number.isFinite(length)) return undefined;
-    return [x / length + 0, y / length + 0, z / length + 0];
-  };
   checkDefault(isFiniteTuple(options.default, 3), 'direction', options.default);
-  const fallback = unit(options.default);
-  if (!fallback) throw new RangeError('direction: the default must not be the zero vector.');
-  const format = (v: Vec3Tuple) => v.map((c) => formatDecimal(c, QUAT_DECIMALS)).join(',');
-  const expected = {
-    pt: 'três números x,y,z separados por vírgulas, não todos zero',
-    en: 'three comma-separated numbers x,y,z, not all zero',
-  };
-  return {
+  return unitField({
     type: 'direction',
+    count: 3,
+    default: options.default,
+    decimals: QUAT_DECIMALS,
+    unit: (v: readonly number[]): Vec3Tuple | undefined => {
+      const [x = 0, y = 0, z = 0] = v;
+      const length = Math.hypot(x, y, z);
+      if (!(length > 0) || !Number.isFinite(length)) return undefined;
+      return [x / length + 0, y / length + 0, z / length + 0];
+    },
+    expected: {
+      pt: 'três números x,y,z separados por vírgulas, não todos zero',
+      en: 'three comma-separated numbers x,y,z, not all zero',
+    },
+    zero: { pt: ' O vetor nulo não tem direção.', en: ' The zero vector has no direction.' },
+    normalized: (raw, key, length) => ({
+      pt: `A direção ${quote(raw)} do parâmetro "${key}" não tinha comprimento 1 (tinha ${show(length).pt}) e foi normalizada.`,
+      en: `The direction ${quote(raw)} of parameter "${key}" did not have unit length (it had ${show(length).en}) and was normalized.`,
+    }),
+    defaultError: 'direction: the default must not be the zero vector.',
+  });
+}
+
+/**
+ * A field of `count` numbers kept at unit length: read values are normalized (a 'normalized'
+ * notice unless the length was within 1e-5 of 1) and the zero tuple is invalid. The quaternion and
+ * direction fields differ only in their words and their count.
+ */
+function unitField<T extends readonly number[]>(spec: {
+  type: 'quaternion' | 'direction';
+  count: number;
+  default: T;
+  decimals: number;
+  unit: (v: readonly number[]) => T | undefined;
+  expected: Bilingual;
+  zero: Bilingual;
+  normalized: (raw: string, key: string, length: number) => Bilingual;
+  defaultError: string;
+}): Field<T> {
+  const fallback = spec.unit(spec.default);
+  if (!fallback) throw new RangeError(spec.defaultError);
+  const format = (v: T) => v.map((c) => formatDecimal(c, spec.decimals)).join(',');
+  return {
+    type: spec.type,
     default: fallback,
     decode(raw, key) {
-      const v = readComponents(raw, 3);
-      if (!v) return invalid(raw, key, expected, format(fallback));
-      const value = unit(v);
-      if (!value)
-        return invalid(raw, key, expected, format(fallback), {
-          pt: ' O vetor nulo não tem direção.',
-          en: ' The zero vector has no direction.',
-        });
+      const v = readComponents(raw, spec.count);
+      if (!v) return invalid(raw, key, spec.expected, format(fallback));
+      const value = spec.unit(v);
+      if (!value) return invalid(raw, key, spec.expected, format(fallback), spec.zero);
       const length = Math.hypot(...v);
       if (Math.abs(length - 1) <= UNIT_TOLERANCE) return { ok: true, value };
-      return {
-        ok: true,
-        value,
-        kind: 'normalized',
-        message: {
-          pt: `A direção ${quote(raw)} do parâmetro "${key}" não tinha comprimento 1 (tinha ${show(length).pt}) e foi normalizada.`,
-          en: `The direction ${quote(raw)} of parameter "${key}" did not have unit length (it had ${show(length).en}) and was normalized.`,
-        },
-      };
+      return { ok: true, value, kind: 'normalized', message: spec.normalized(raw, key, length) };
     },
     encode(value) {
-      return format((isFiniteTuple(value, 3) && unit(value)) || fallback);
+      return format((isFiniteTuple(value, spec.count) && spec.unit(value)) || fallback);
     },
   };
 }
