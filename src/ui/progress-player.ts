@@ -39,6 +39,11 @@ export class ProgressPlayer {
     return this.button.element;
   }
 
+  /** Starts playing, as a press of the button would (from 0 if at the end). */
+  start(): void {
+    if (!this.button.isPlaying) this.button.set(true, true);
+  }
+
   /** Stops playing (a person moved the slider), without calling `stopped`. */
   stop(): void {
     if (!this.button.isPlaying) return;

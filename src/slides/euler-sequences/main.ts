@@ -33,7 +33,8 @@ import { createStage, type StageLabel } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { angle, choice, defineState, number } from '../../ui/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
-import { PlayPause, prefersReducedMotion } from '../../ui/widgets/controls';
+import { ProgressPlayer } from '../../ui/progress-player';
+import { prefersReducedMotion } from '../../ui/widgets/controls';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import { RadioButtons } from '../../ui/widgets/radio-buttons';
@@ -290,52 +291,37 @@ mountSlide((context) => {
     value: values.t,
     describe: stepWords,
     onInput: (value) => {
-      stopPlaying();
+      play.stop();
       values.t = value;
       changed();
     },
   });
 
-  let animation = 0;
-  let last = 0;
-  const tick = (time: number) => {
-    const elapsed = last ? (time - last) / 1000 : 0;
-    last = time;
-    values.t = Math.min(3, values.t + elapsed / SECONDS_PER_STEP);
-    progress.set(values.t);
-    render(false);
-    stage?.requestRender();
-    if (values.t >= 3) {
-      play.set(false);
+  const play = new ProgressPlayer({
+    max: 3,
+    seconds: 3 * SECONDS_PER_STEP,
+    get: () => values.t,
+    set: (value) => {
+      values.t = value;
+      progress.set(value);
+    },
+    frame: () => {
+      render(false);
+      stage?.requestRender();
+    },
+    stopped: () => {
       url.save();
       render();
-      return;
-    }
-    animation = requestAnimationFrame(tick);
-  };
-  const play = new PlayPause((playing) => {
-    cancelAnimationFrame(animation);
-    if (!playing) {
-      url.save();
-      render();
-      return;
-    }
-    if (values.t >= 3) values.t = 0;
-    last = 0;
-    animation = requestAnimationFrame(tick);
+      stage?.requestRender();
+    },
   });
-  function stopPlaying(): void {
-    if (!play.isPlaying) return;
-    cancelAnimationFrame(animation);
-    play.set(false);
-  }
   const stepButton = (text: Bilingual, target: () => number) => {
     const button = h('button', { type: 'button' });
     const label = () => (button.textContent = t(text));
     label();
     onPreferencesChange(label);
     button.addEventListener('click', () => {
-      stopPlaying();
+      play.stop();
       values.t = target();
       progress.set(values.t);
       changed();
@@ -476,11 +462,10 @@ mountSlide((context) => {
   render(false);
   // Nothing moves by itself for a reader who asked for less motion; otherwise play once on arrival
   // only if the link asked to start from the beginning.
-  if (values.t === 0 && !prefersReducedMotion()) play.set(true, true);
+  if (values.t === 0 && !prefersReducedMotion()) play.start();
 
   return {
     dispose() {
-      cancelAnimationFrame(animation);
       stage?.dispose();
       for (const widget of [orders, kinds, ...sliders, progress, play, ...matrices])
         widget.dispose();

@@ -34,7 +34,8 @@ import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { angle, boolean, defineState, direction, number, vector3 } from '../../ui/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
-import { PlayPause, Toggle } from '../../ui/widgets/controls';
+import { ProgressPlayer } from '../../ui/progress-player';
+import { Toggle } from '../../ui/widgets/controls';
 import { NumberFields } from '../../ui/widgets/number-fields';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 
@@ -277,7 +278,7 @@ mountSlide((context) => {
         { percent: String(Math.round(value * 100)), angle: formatAngle(value * values.angle) },
       ),
     onInput: (value) => {
-      stopPlaying();
+      play.stop();
       values.t = value;
       changed();
     },
@@ -290,38 +291,22 @@ mountSlide((context) => {
       changed();
     },
   );
-  let animation = 0;
-  let last = 0;
-  const tick = (time: number) => {
-    const elapsed = last ? (time - last) / 1000 : 0;
-    last = time;
-    values.t = Math.min(1, values.t + elapsed / SECONDS);
-    progress.set(values.t);
-    update(false);
-    if (values.t >= 1) {
-      play.set(false);
+  const play = new ProgressPlayer({
+    max: 1,
+    seconds: SECONDS,
+    get: () => values.t,
+    set: (value) => {
+      values.t = value;
+      progress.set(value);
+    },
+    frame: () => {
+      update(false);
+    },
+    stopped: () => {
       url.save();
       update();
-      return;
-    }
-    animation = requestAnimationFrame(tick);
-  };
-  const play = new PlayPause((playing) => {
-    cancelAnimationFrame(animation);
-    if (!playing) {
-      url.save();
-      update();
-      return;
-    }
-    if (values.t >= 1) values.t = 0;
-    last = 0;
-    animation = requestAnimationFrame(tick);
+    },
   });
-  function stopPlaying(): void {
-    if (!play.isPlaying) return;
-    cancelAnimationFrame(animation);
-    play.set(false);
-  }
 
   // ——— The sandwich, step by step (full width) ———
   const rows = {
@@ -505,7 +490,6 @@ mountSlide((context) => {
 
   return {
     dispose() {
-      cancelAnimationFrame(animation);
       stage?.dispose();
       for (const widget of [angleSlider, progress, wrongOrder, play]) widget.dispose();
     },
