@@ -23,11 +23,28 @@ export function bindUrlState<S extends Schema>(
   if (notices.length > 0) context.showNotices(notices.map((notice) => notice.message));
   const current = { ...values } as Mutable<Values<S>>;
   let timer = 0;
+  const write = () => {
+    window.clearTimeout(timer);
+    pending.delete(write);
+    writeUrl(state, current);
+  };
   return {
     values: current,
     save() {
       window.clearTimeout(timer);
-      timer = window.setTimeout(() => writeUrl(state, current), 150);
+      pending.add(write);
+      timer = window.setTimeout(write, 150);
     },
   };
+}
+
+/** Writes still waiting out their 150 ms, by demo. */
+const pending = new Set<() => void>();
+
+/**
+ * Writes every waiting change into the address now: whatever reads `location.href` (the copy-link
+ * button) must see the last change, even one made a moment ago.
+ */
+export function flushUrlState(): void {
+  [...pending].forEach((write) => write());
 }

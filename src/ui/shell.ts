@@ -4,6 +4,7 @@
  * module wires the live parts: language and units switches, keyboard and swipe navigation, present
  * mode, copy link and embed code, the URL notice, the polite announcer and the demo's lifecycle.
  */
+import { flushUrlState } from './demo-state';
 import { h } from './dom';
 import {
   getLanguage,
@@ -462,12 +463,18 @@ function mountActions(): () => void {
     button(
       () => t('copyLink'),
       'copy-link',
-      () => void copy(location.href, 'linkCopied'),
+      () => {
+        flushUrlState();
+        void copy(location.href, 'linkCopied');
+      },
     ),
     button(
       () => t('copyEmbed'),
       'copy-embed',
-      () => void copy(embedCode(), 'embedCopied'),
+      () => {
+        flushUrlState();
+        void copy(embedCode(), 'embedCopied');
+      },
     ),
     button(
       () => t('present'),

@@ -26,12 +26,10 @@ import {
   EULER_SEQUENCES,
   eulerFromQuat,
   gimbalLockDistance,
-  isIntrinsic,
   isProperEuler,
   quatFromEuler,
   quatFromMat3,
   rotateVec3,
-  type EulerSequence,
 } from '../../math';
 import { ArcballControl, FINE_KEY_STEP, KEY_STEP, type Ball } from '../../ui/arcball-control';
 import { ArcballOverlay, axisName } from '../../ui/arcball-overlay';
@@ -45,7 +43,7 @@ import { createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { choice, defineState, quaternion, type QuatTuple } from '../../ui/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
-import { Choice } from '../../ui/widgets/controls';
+import { conventionChoice } from '../../ui/widgets/controls';
 import { RadioButtons } from '../../ui/widgets/radio-buttons';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 
@@ -591,23 +589,12 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   listen(renderReset);
   resetButton.addEventListener('click', reset);
 
-  const sequence = new Choice<EulerSequence>(
-    { pt: 'Convenção', en: 'Convention' },
-    EULER_SEQUENCES.map((seq) => ({
-      value: seq,
-      label: {
-        pt: `${seq} (${isIntrinsic(seq) ? 'intrínseca' : 'extrínseca'})`,
-        en: `${seq} (${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'})`,
-      },
-    })),
-    values.seq,
-    (seq) => {
-      values.seq = seq;
-      url.save();
-      buildSliders();
-      render(false);
-    },
-  );
+  const sequence = conventionChoice(values.seq, (seq) => {
+    values.seq = seq;
+    url.save();
+    buildSliders();
+    render(false);
+  });
   const angles = new Float64Array(3);
   const next = new Float64Array(4);
   let sliders: AngleSlider[] = [];

@@ -33,7 +33,7 @@ import { axisLabels, createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { angle, boolean, choice, defineState } from '../../ui/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
-import { Choice, Toggle } from '../../ui/widgets/controls';
+import { conventionChoice, Toggle } from '../../ui/widgets/controls';
 import { MatrixGrid } from '../../ui/widgets/matrix-grid';
 import { MatrixReadout, QuaternionReadout } from '../../ui/widgets/readouts';
 
@@ -131,21 +131,10 @@ mountSlide((context) => {
   ]);
 
   // ——— Controls ———
-  const sequence = new Choice<EulerSequence>(
-    { pt: 'Convenção', en: 'Convention' },
-    EULER_SEQUENCES.map((seq) => ({
-      value: seq,
-      label: {
-        pt: `${seq} (${isIntrinsic(seq) ? 'intrínseca' : 'extrínseca'})`,
-        en: `${seq} (${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'})`,
-      },
-    })),
-    values.seq,
-    (seq) => {
-      values.seq = seq;
-      changed();
-    },
-  );
+  const sequence = conventionChoice(values.seq, (seq) => {
+    values.seq = seq;
+    changed();
+  });
   const sliders = [0, 1, 2].map(
     (i) =>
       new AngleSlider({

@@ -26,7 +26,7 @@ import {
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';
-import { heading, legend } from '../../ui/localized';
+import { actionButton, heading, legend } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { createStage, type StageLabel } from '../../ui/stage';
@@ -315,19 +315,13 @@ mountSlide((context) => {
       stage?.requestRender();
     },
   });
-  const stepButton = (text: Bilingual, target: () => number) => {
-    const button = h('button', { type: 'button' });
-    const label = () => (button.textContent = t(text));
-    label();
-    onPreferencesChange(label);
-    button.addEventListener('click', () => {
+  const stepButton = (text: Bilingual, target: () => number) =>
+    actionButton(text, () => {
       play.stop();
       values.t = target();
       progress.set(values.t);
       changed();
     });
-    return button;
-  };
   const back = stepButton({ pt: '◀ Rotação anterior', en: '◀ Previous turn' }, () =>
     Math.max(0, Math.ceil(values.t) - 1),
   );

@@ -20,7 +20,7 @@ import {
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
+import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage } from '../../ui/stage';
@@ -178,23 +178,15 @@ mountSlide((context) => {
     ];
     changed(typed);
   };
-  const button = (label: Bilingual, action: () => void) => {
-    const element = h('button', { type: 'button' });
-    const render = () => (element.textContent = t(label));
-    render();
-    onPreferencesChange(render);
-    element.addEventListener('click', action);
-    return element;
-  };
-  const normalize = button({ pt: 'Normalizar q', en: 'Normalize q' }, () => {
+  const normalize = actionButton({ pt: 'Normalizar q', en: 'Normalize q' }, () => {
     const unit = normalizeQuat(new Float64Array(4), stored());
     set([unit[3] as number, unit[0] as number, unit[1] as number, unit[2] as number]);
   });
-  const negate = button({ pt: 'Trocar q por −q', en: 'Replace q by −q' }, () =>
+  const negate = actionButton({ pt: 'Trocar q por −q', en: 'Replace q by −q' }, () =>
     set(scalarFirst().map((x) => -x)),
   );
   let seed = Date.now() >>> 0;
-  const random = button({ pt: 'Rotação ao acaso', en: 'Random rotation' }, () => {
+  const random = actionButton({ pt: 'Rotação ao acaso', en: 'Random rotation' }, () => {
     seed = (seed + 0x9e3779b9) >>> 0;
     const q = randomUnitQuat(new Float64Array(4), seededRandom(seed));
     set([q[3], q[0], q[1], q[2]].map((x) => Math.round((x as number) * 1e4) / 1e4));

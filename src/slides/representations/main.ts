@@ -23,7 +23,6 @@ import {
   quatFromMat3,
   quatFromRotationVector,
   reorthonormalize,
-  type EulerSequence,
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, uid } from '../../ui/dom';
@@ -35,7 +34,7 @@ import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
 import { choice, defineState, quaternion } from '../../ui/url-state';
-import { Choice } from '../../ui/widgets/controls';
+import { Choice, conventionChoice } from '../../ui/widgets/controls';
 import { NumberFields } from '../../ui/widgets/number-fields';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 
@@ -95,22 +94,11 @@ mountSlide((context) => {
   stage?.setLabels(axisLabels(1.6));
 
   // Euler angles.
-  const sequence = new Choice<EulerSequence>(
-    { pt: 'Convenção', en: 'Convention' },
-    EULER_SEQUENCES.map((seq) => ({
-      value: seq,
-      label: {
-        pt: `${seq} (${seq === seq.toUpperCase() ? 'intrínseca' : 'extrínseca'})`,
-        en: `${seq} (${seq === seq.toUpperCase() ? 'intrinsic' : 'extrinsic'})`,
-      },
-    })),
-    values.seq,
-    (seq) => {
-      values.seq = seq;
-      url.save();
-      render();
-    },
-  );
+  const sequence = conventionChoice(values.seq, (seq) => {
+    values.seq = seq;
+    url.save();
+    render();
+  });
   const euler = new NumberFields(['α', 'β', 'γ'], 'euler-fields', () => {
     const read = euler.read();
     if (!read) return;

@@ -20,11 +20,11 @@ import {
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
-import { heading } from '../../ui/localized';
+import { actionButton, heading } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
+import { t } from '../../ui/strings';
 import { defineState, vector3 } from '../../ui/url-state';
 import { NumberFields } from '../../ui/widgets/number-fields';
 import { MatrixReadout } from '../../ui/widgets/readouts';
@@ -149,24 +149,16 @@ mountSlide((context) => {
   const columnsInfo = h('div', { className: 'column-checks' });
   const reflection = h('p', { className: 'readout-line' });
 
-  const button = (label: Bilingual, action: () => void) => {
-    const element = h('button', { type: 'button' });
-    element.addEventListener('click', action);
-    const render = () => (element.textContent = t(label));
-    render();
-    onPreferencesChange(render);
-    return element;
-  };
-  const repair = button({ pt: 'Rotação mais próxima', en: 'Nearest rotation' }, () => {
+  const repair = actionButton({ pt: 'Rotação mais próxima', en: 'Nearest rotation' }, () => {
     reorthonormalize(m, m);
     changed(false);
   });
-  const identity = button({ pt: 'Identidade', en: 'Identity' }, () => {
+  const identity = actionButton({ pt: 'Identidade', en: 'Identity' }, () => {
     m.set([1, 0, 0, 0, 1, 0, 0, 0, 1]);
     changed(false);
   });
   let seed = Date.now() >>> 0;
-  const random = button({ pt: 'Rotação ao acaso', en: 'Random rotation' }, () => {
+  const random = actionButton({ pt: 'Rotação ao acaso', en: 'Random rotation' }, () => {
     seed = (seed + 0x9e3779b9) >>> 0;
     mat3FromQuat(m, randomUnitQuat(new Float64Array(4), seededRandom(seed)));
     changed(false);

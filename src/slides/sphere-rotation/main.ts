@@ -28,7 +28,7 @@ import {
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
+import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { formatVector } from '../../ui/quaternion-text';
 import { mountSlide } from '../../ui/shell';
@@ -42,7 +42,7 @@ import {
   scaled,
 } from '../../ui/sphere-scene';
 import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
+import { t } from '../../ui/strings';
 import { angle, choice, defineState, number } from '../../ui/url-state';
 import { Choice } from '../../ui/widgets/controls';
 import { ProgressPlayer } from '../../ui/progress-player';
@@ -281,31 +281,25 @@ mountSlide((context) => {
       )
     : null;
 
-  const button = (label: Bilingual, action: () => void) => {
-    const element = h('button', { type: 'button' });
-    element.addEventListener('click', action);
-    const render = () => (element.textContent = t(label));
-    render();
-    onPreferencesChange(render);
-    return element;
-  };
   const setPPrime = (lon: number, lat: number) => {
     values.lon2 = lon;
     values.lat2 = lat;
     pointPPrime.set(lon, lat);
     changed();
   };
-  const swap = button({ pt: 'Trocar P e P′', en: 'Swap P and P′' }, () => {
+  const swap = actionButton({ pt: 'Trocar P e P′', en: 'Swap P and P′' }, () => {
     [values.lon1, values.lon2] = [values.lon2, values.lon1];
     [values.lat1, values.lat2] = [values.lat2, values.lat1];
     pointP.set(values.lon1, values.lat1);
     pointPPrime.set(values.lon2, values.lat2);
     changed();
   });
-  const opposite = button({ pt: 'P′ oposto a P', en: 'P′ opposite P' }, () =>
+  const opposite = actionButton({ pt: 'P′ oposto a P', en: 'P′ opposite P' }, () =>
     setPPrime(values.lon1 > 0 ? values.lon1 - Math.PI : values.lon1 + Math.PI, -values.lat1),
   );
-  const same = button({ pt: 'P′ = P', en: 'P′ = P' }, () => setPPrime(values.lon1, values.lat1));
+  const same = actionButton({ pt: 'P′ = P', en: 'P′ = P' }, () =>
+    setPPrime(values.lon1, values.lat1),
+  );
 
   const progress = new ProgressSlider({
     label: { pt: 'Quanto do giro', en: 'How much of the turn' },

@@ -1,4 +1,5 @@
 /** Toggles and the play/pause button, as real buttons with aria-pressed. */
+import { EULER_SEQUENCES, isIntrinsic, type EulerSequence } from '../../math';
 import { h } from '../dom';
 import { onPreferencesChange } from '../preferences';
 import { t, type Bilingual } from '../strings';
@@ -122,4 +123,26 @@ export class Choice<T extends string> {
         element.textContent = typeof option.label === 'string' ? option.label : t(option.label);
     });
   }
+}
+
+/**
+ * The 24 Euler conventions as a select, each named with its reading: "XYZ (intrínseca)",
+ * "xyz (extrínseca)".
+ */
+export function conventionChoice(
+  initial: EulerSequence,
+  onChange: (seq: EulerSequence) => void,
+): Choice<EulerSequence> {
+  return new Choice<EulerSequence>(
+    { pt: 'Convenção', en: 'Convention' },
+    EULER_SEQUENCES.map((seq) => ({
+      value: seq,
+      label: {
+        pt: `${seq} (${isIntrinsic(seq) ? 'intrínseca' : 'extrínseca'})`,
+        en: `${seq} (${isIntrinsic(seq) ? 'intrinsic' : 'extrinsic'})`,
+      },
+    })),
+    initial,
+    onChange,
+  );
 }
