@@ -217,8 +217,8 @@ mountSlide((context) => {
     slider.set(values.phi);
     fields.write(z, force);
     const [c, s] = unit;
-    const cos = toneName('cos φ', TONES.cos),
-      sin = toneName('sin φ', TONES.sin);
+    const cos = toneName('cos φ', TONES.cos, true),
+      sin = toneName('sin φ', TONES.sin, true);
     const U = () => toneName('', TONES.z);
     const unitName = () => {
       const name = U();

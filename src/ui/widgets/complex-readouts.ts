@@ -12,9 +12,16 @@ import { t } from '../strings';
 
 type Part = Node | string;
 
-/** A name (z, w, zw) in its colour, bold, so colour is never the only cue. */
-export function toneName(text: string, tone: string): HTMLElement {
-  return h('span', { className: 'cx-name', style: `--tone: ${tone}` }, text);
+/**
+ * A name (z, w, zw) in its colour, bold, so colour is never the only cue. Function names (cos φ)
+ * are `upright`, as formulas write them.
+ */
+export function toneName(text: string, tone: string, upright = false): HTMLElement {
+  return h(
+    'span',
+    { className: upright ? 'cx-name upright' : 'cx-name', style: `--tone: ${tone}` },
+    text,
+  );
 }
 
 /** One line of a formula. */
