@@ -335,7 +335,7 @@ mountSlide((context) => {
       'details',
       { className: 'shader-panel', open: true },
       h('summary', {}, shaderCaption),
-      h('pre', { className: 'shader-uniform' }, uniform),
+      h('pre', { className: 'shader-uniform', tabindex: 0 }, uniform),
       h('pre', { className: 'shader-source', tabindex: 0 }, h('code', {}, rotateSource.trim())),
     ),
   );
