@@ -79,16 +79,3 @@ export function complexPower(out: vec2, z: ReadonlyVec2, n: number): vec2 {
   out[1] = im;
   return out;
 }
-
-/** z / |z|, the point of the unit circle in z's direction; 1 for z = 0 (no direction to keep). */
-export function complexNormalize(out: vec2, z: ReadonlyVec2): vec2 {
-  const r = complexAbs(z);
-  if (r === 0 || !Number.isFinite(r)) {
-    out[0] = 1;
-    out[1] = 0;
-    return out;
-  }
-  out[0] = z[0] / r;
-  out[1] = z[1] / r;
-  return out;
-}

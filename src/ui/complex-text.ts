@@ -1,11 +1,9 @@
 /**
  * Complex numbers as the reader sees them: a + bi with the language's decimal mark and a true
- * minus, and the polar form r·e^{iφ} with the angle in the reader's units. Plus the one rounding
- * every complex-plane demo applies to what a drag or a key gives.
+ * minus; and the rounding the complex-plane demos apply to what a drag, a key or a field gives.
  */
 import type { Language } from './preferences';
-import { formatAngle, formatNumber } from './format';
-import type { AngleUnits } from './preferences';
+import { formatNumber } from './format';
 
 export type Complex = readonly [number, number];
 
@@ -16,17 +14,6 @@ export function formatComplex(z: Complex, digits = 2, language?: Language): stri
   // The sign of what is shown (−0,001 shown as 0,00 gets a plus).
   const negative = z[1] < 0 && /[1-9]/.test(im);
   return `${re} ${negative ? '−' : '+'} ${im}i`;
-}
-
-/** "1,58 · e^(i·18,4°)" as plain text (for spoken labels; the readouts use superscripts). */
-export function formatPolarText(
-  r: number,
-  angleInRadians: number,
-  digits = 2,
-  units?: AngleUnits,
-  language?: Language,
-): string {
-  return `${formatNumber(r, digits, language)} · e^(i·${formatAngle(angleInRadians, units, language)})`;
 }
 
 /** z with both parts rounded to multiples of `step` (−0 made 0). */

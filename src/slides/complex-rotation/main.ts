@@ -51,6 +51,13 @@ const deg = (d: number) => (d * Math.PI) / 180;
 /** Where the F stands before any turn: its lower-left corner, and its height. */
 export const F_CORNER: Complex = [0.3, 0.15];
 export const F_SIZE = 1;
+/** The corners of the box around the F. */
+const F_BOX: readonly Complex[] = [
+  F_CORNER,
+  [F_CORNER[0] + 0.68 * F_SIZE, F_CORNER[1]],
+  [F_CORNER[0] + 0.68 * F_SIZE, F_CORNER[1] + F_SIZE],
+  [F_CORNER[0], F_CORNER[1] + F_SIZE],
+];
 /** The F's top-right corner, the vertex followed in the readouts. */
 const P: Complex = [F_CORNER[0] + 0.68 * F_SIZE, F_CORNER[1] + F_SIZE];
 const MIN_R = 0.5;
@@ -89,7 +96,6 @@ mountSlide((context) => {
 
   const handle: PlaneHandle = {
     id: 'c',
-    name: 'c',
     tone: TONES.w,
     label: { pt: 'O número c', en: 'The number c' },
     get keys() {
@@ -131,6 +137,15 @@ mountSlide((context) => {
     halfWidth: 2.0,
     unitCircle: 'strong',
     handles: [handle],
+    // The F as it is now, and c: a growing F makes the view zoom out.
+    fit: () => [
+      c,
+      ...F_BOX.map((corner) => {
+        const out: [number, number] = [0, 0];
+        complexMultiply(out, power, corner);
+        return out;
+      }),
+    ],
     meshes: {
       setup(gl) {
         shape = createGpuMesh(gl, createLetterF(rgb(TONES.shape), F_CORNER, F_SIZE));

@@ -62,7 +62,6 @@ mountSlide((context) => {
   };
   const unitHandle: PlaneHandle = {
     id: 'u',
-    name: 'e^{iφ}',
     tone: TONES.z,
     label: { pt: 'Ponto e^(iφ) no círculo unitário', en: 'Point e^(iφ) on the unit circle' },
     keys: 'polar',
@@ -76,7 +75,6 @@ mountSlide((context) => {
   };
   const zHandle: PlaneHandle = {
     id: 'z',
-    name: 'z',
     tone: TONES.sum,
     label: { pt: 'Ponto z = r e^(iφ)', en: 'Point z = r e^(iφ)' },
     get: () => z,

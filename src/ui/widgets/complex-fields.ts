@@ -63,7 +63,6 @@ export class ComplexFields {
   private readonly cartesian: Row;
   private readonly polar: Row;
   private readonly unitText: HTMLElement;
-  private readonly names: HTMLElement[] = [];
   private value: Complex = [0, 0];
   private readonly unsubscribe: () => void;
 
@@ -79,7 +78,6 @@ export class ComplexFields {
     const name = () => {
       const element = h('span', { className: 'cx-name', style: `--tone: ${options.tone}` });
       element.textContent = options.name;
-      this.names.push(element);
       return element;
     };
     const [lengthName, angleName] = options.polarNames ?? ['r', 'φ'];

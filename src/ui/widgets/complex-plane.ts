@@ -70,8 +70,6 @@ const SNAP_PIXELS = 5;
 export interface PlaneHandle {
   /** Names the point in `data-handle` (tests) and in the slide's code: 'z', 'w', 'c'. */
   readonly id: string;
-  /** Written beside the point: 'z', 'e^{iφ}' as 'e', ... (plain text). */
-  readonly name: string;
   readonly tone: string;
   /** The accessible name, without the value (added live): "Ponto z". */
   readonly label: Bilingual;

@@ -48,7 +48,6 @@ export function complexPoint(options: ComplexPointOptions): ComplexPoint {
   const { maxPart } = options;
   const handle: PlaneHandle = {
     id: options.id,
-    name: options.name,
     tone: options.tone,
     label: options.label,
     get: options.get,

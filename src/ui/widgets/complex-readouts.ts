@@ -44,11 +44,6 @@ export function sup(...parts: Part[]): HTMLElement {
   return h('sup', {}, ...parts);
 }
 
-/** An italic variable. */
-export function variable(text: string): HTMLElement {
-  return h('var', {}, text);
-}
-
 /** A number as shown in the readouts (2 decimals unless said). */
 export function num(x: number, digits = 2): string {
   return formatNumber(x, digits);

@@ -6,7 +6,6 @@ import {
   complexArg,
   complexFromPolar,
   complexMultiply,
-  complexNormalize,
   complexPower,
   complexRotate,
   complexToPolar,
@@ -95,21 +94,5 @@ describe('powers and directions', () => {
     const expected = complexPower(c2(), z, 3);
     expectClose(z, [0.6, 0.8]);
     expectClose(complexPower(z, z, 3), expected);
-  });
-
-  it('normalizing gives the unit complex number of the same angle, and 1 for 0', () => {
-    expectClose(complexNormalize(c2(), [3, -4]), [0.6, -0.8]);
-    expectClose(complexNormalize(c2(), [0, 0]), [1, 0]);
-    expectClose(complexNormalize(c2(), [Infinity, 0]), [1, 0]);
-    fc.assert(
-      fc.property(complexArb(), (z) => {
-        fc.pre(complexAbs(z) > 1e-6);
-        const unit = complexNormalize(c2(), z);
-        expect(complexAbs(unit)).toBeCloseTo(1, 12);
-        expect(Math.cos(complexArg(unit) - complexArg(z))).toBeCloseTo(1, 12);
-        expectClose(complexNormalize(z, z), unit);
-      }),
-      RUNS,
-    );
   });
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { formatComplex, formatPolarText, snapComplex } from '../../../src/ui/complex-text';
+import { formatComplex, snapComplex } from '../../../src/ui/complex-text';
 
 describe('complex numbers as text', () => {
   it('writes a + bi with the sign between the parts, in the reader’s notation', () => {
@@ -8,11 +8,6 @@ describe('complex numbers as text', () => {
     expect(formatComplex([-1, 0], 1, 'en')).toBe('−1.0 + 0.0i');
     // A tiny negative part shown as zero gets a plus, not "− 0,00i".
     expect(formatComplex([1, -0.0001], 2, 'pt')).toBe('1,00 + 0,00i');
-  });
-
-  it('writes the polar form with the angle in the chosen units', () => {
-    expect(formatPolarText(2, Math.PI / 2, 2, 'deg', 'pt')).toBe('2,00 · e^(i·90,0°)');
-    expect(formatPolarText(1, Math.PI, 1, 'rad', 'en')).toBe('1.0 · e^(i·3.142 rad)');
   });
 
   it('snaps to decimal steps exactly, as the URL writes them', () => {
