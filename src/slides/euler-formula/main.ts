@@ -62,7 +62,6 @@ mountSlide((context) => {
   };
   const unitHandle: PlaneHandle = {
     id: 'u',
-    name: 'e^{iφ}',
     tone: TONES.z,
     label: { pt: 'Ponto e^(iφ) no círculo unitário', en: 'Point e^(iφ) on the unit circle' },
     keys: 'polar',
@@ -76,7 +75,6 @@ mountSlide((context) => {
   };
   const zHandle: PlaneHandle = {
     id: 'z',
-    name: 'z',
     tone: TONES.sum,
     label: { pt: 'Ponto z = r e^(iφ)', en: 'Point z = r e^(iφ)' },
     get: () => z,
@@ -217,8 +215,8 @@ mountSlide((context) => {
     slider.set(values.phi);
     fields.write(z, force);
     const [c, s] = unit;
-    const cos = toneName('cos φ', TONES.cos),
-      sin = toneName('sin φ', TONES.sin);
+    const cos = toneName('cos φ', TONES.cos, true),
+      sin = toneName('sin φ', TONES.sin, true);
     const U = () => toneName('', TONES.z);
     const unitName = () => {
       const name = U();
