@@ -34,6 +34,52 @@ function trailingSlash(folders: readonly string[]): Plugin {
   };
 }
 
+/** KaTeX font families no formula of the lesson uses, and the classes that would ask for them. */
+const UNUSED_KATEX_FONTS: Readonly<Record<string, string>> = {
+  KaTeX_Caligraphic: 'mathcal',
+  KaTeX_Fraktur: 'mathfrak',
+  KaTeX_SansSerif: 'mathsf',
+  KaTeX_Script: 'mathscr',
+  KaTeX_Typewriter: 'mathtt',
+};
+
+/**
+ * KaTeX's style sheet, every slide loads it, trimmed to what the lesson uses: each font only as
+ * woff2 (every browser the site supports reads it; the woff and ttf copies cost about 0.5 KB gzip
+ * once their URLs are hashed), and no @font-face for the families of UNUSED_KATEX_FONTS (about
+ * 1 KB more). The trim happens before Vite resolves the URLs, so the dropped files are not built
+ * either. If a formula starts using one of those families, the build fails and says which.
+ */
+function katexTrimmed(): Plugin {
+  const dropped = Object.keys(UNUSED_KATEX_FONTS).join('|');
+  return {
+    name: 'katex-trimmed',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!/[\\/]katex[\\/]dist[\\/]katex(\.min)?\.css$/.test(id.split('?')[0] ?? '')) return null;
+      return code
+        .replace(
+          new RegExp(`@font-face\\{[^}]*font-family:\\s*"?(?:${dropped})"?[;}][^}]*\\}?`, 'g'),
+          '',
+        )
+        .replace(/,\s*url\([^)]*\.(?:woff|ttf)\)\s*format\("(?:woff|truetype)"\)/g, '');
+    },
+    writeBundle(_options, bundle) {
+      for (const file of Object.values(bundle)) {
+        if (file.type !== 'asset' || !file.fileName.endsWith('.html')) continue;
+        const html = String(file.source);
+        for (const [family, className] of Object.entries(UNUSED_KATEX_FONTS)) {
+          if (new RegExp(`class="[^"]*\\b${className}\\b`).test(html)) {
+            this.error(
+              `${file.fileName} uses \\${className} (${family}): remove it from UNUSED_KATEX_FONTS in vite.config.ts`,
+            );
+          }
+        }
+      }
+    },
+  };
+}
+
 /**
  * `--mode test` (what `npm run test:e2e` builds) adds the end-to-end harness pages and writes to
  * dist-test/, so the deployable dist/ never holds them.
@@ -41,10 +87,13 @@ function trailingSlash(folders: readonly string[]): Plugin {
 export default defineConfig(({ mode }) => ({
   root,
   base: base(),
-  plugins: [slidePages(root), slideText(), trailingSlash(PAGES)],
+  plugins: [slidePages(root), slideText(), trailingSlash(PAGES), katexTrimmed()],
   build: {
     target: 'es2022',
     sourcemap: true,
+    // Every browser the site supports knows <link rel="modulepreload"> (Safari since 17, Firefox
+    // since 115); the polyfill would add 0.4 KB gzip to every page for none of them.
+    modulePreload: { polyfill: false },
     outDir: mode === 'test' ? 'dist-test' : 'dist',
     rollupOptions: {
       input: {

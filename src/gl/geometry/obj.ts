@@ -13,11 +13,9 @@
  * No DOM and no language here: problems are data, the page words them.
  */
 import type { Mesh } from './mesh';
+import { OBJ_MAX_TRIANGLES } from './obj-limits';
 
-/** The largest file the page reads (10 MB). */
-export const OBJ_MAX_BYTES = 10 * 1024 * 1024;
-/** The most triangles a model may have after triangulation (SwiftShader draws ~10k in 15 ms). */
-export const OBJ_MAX_TRIANGLES = 200_000;
+export { OBJ_MAX_BYTES, OBJ_MAX_TRIANGLES } from './obj-limits';
 
 export type ObjProblem =
   /** A line that is not an OBJ statement. */

@@ -15,7 +15,6 @@ import {
   createCube,
   OBJ_MAX_BYTES,
   OBJ_MAX_TRIANGLES,
-  parseObj,
   type Mesh,
   type ObjProblem,
 } from '../../gl/geometry';
@@ -456,6 +455,8 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
         );
       return;
     }
+    if (ticket !== loading) return;
+    const { parseObj } = await import('../../gl/geometry/obj');
     if (ticket !== loading) return;
     const result = parseObj(text);
     if (!result.ok) {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { OBJ_MAX_TRIANGLES, parseObj, primitiveCount, type Mesh } from '../../../src/gl/geometry';
+import { OBJ_MAX_TRIANGLES, primitiveCount, type Mesh } from '../../../src/gl/geometry';
+import { parseObj } from '../../../src/gl/geometry/obj';
 
 const TETRAHEDRON = `# a tetrahedron
 v 0 0 0
