@@ -24,6 +24,11 @@ export default tseslint.config(
     },
   },
   {
+    // The service worker's template runs in a ServiceWorkerGlobalScope, not in a page.
+    files: ['build/service-worker.js'],
+    languageOptions: { globals: { ...globals.serviceworker } },
+  },
+  {
     // Tests index fixed-size arrays they just built; `!` there says what the types cannot.
     files: ['tests/**/*.ts'],
     rules: { '@typescript-eslint/no-non-null-assertion': 'off' },

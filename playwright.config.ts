@@ -20,6 +20,9 @@ export default defineConfig({
   use: {
     baseURL: `http://localhost:${port}/`,
     viewport: { width: 1280, height: 800 },
+    // The built site registers a service worker that precaches every file: only the offline test
+    // (offline.spec.ts) lets it run, so no other test pays for the download or reads a cache.
+    serviceWorkers: 'block',
     launchOptions: {
       ...(browser.executablePath ? { executablePath: browser.executablePath } : {}),
       args: CHROMIUM_FLAGS,

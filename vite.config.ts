@@ -1,5 +1,7 @@
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { contentSecurityPolicy } from './build/csp.ts';
+import { precacheServiceWorker } from './build/precache.ts';
 import { slidePages } from './build/slide-pages.ts';
 import { slideText } from './build/slide-text.ts';
 
@@ -87,7 +89,14 @@ function katexTrimmed(): Plugin {
 export default defineConfig(({ mode }) => ({
   root,
   base: base(),
-  plugins: [slidePages(root), slideText(), trailingSlash(PAGES), katexTrimmed()],
+  plugins: [
+    slidePages(root),
+    slideText(),
+    trailingSlash(PAGES),
+    katexTrimmed(),
+    contentSecurityPolicy(),
+    precacheServiceWorker(),
+  ],
   build: {
     target: 'es2022',
     sourcemap: true,

@@ -6,6 +6,7 @@
  */
 import { flushUrlState } from './demo-state';
 import { h } from './dom';
+import { registerServiceWorker } from './offline';
 import {
   getLanguage,
   getUnits,
@@ -53,6 +54,7 @@ const EDITABLE = 'input, select, textarea, [contenteditable=""], [contenteditabl
 export function mountSlide(createDemo: (context: DemoContext) => Demo): MountedSlide {
   const embedded = new URLSearchParams(location.search).get('embed') === '1';
   document.documentElement.classList.toggle('embed', embedded);
+  registerServiceWorker();
   const demoSection = document.getElementById('demo') as HTMLElement;
   const stage = demoSection.querySelector('.demo-stage') as HTMLElement;
   const controls = demoSection.querySelector('.demo-controls') as HTMLElement;

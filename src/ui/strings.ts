@@ -28,6 +28,12 @@ export const STRINGS = {
   },
   present: { pt: 'Apresentar (f)', en: 'Present (f)' },
   leavePresent: { pt: 'Sair da apresentação (Esc)', en: 'Leave presentation (Esc)' },
+  updateReady: {
+    pt: 'Há uma versão nova da aula.',
+    en: 'A new version of the lesson is ready.',
+  },
+  updateReload: { pt: 'Recarregar', en: 'Reload' },
+  updateLater: { pt: 'Agora não', en: 'Not now' },
   openLesson: { pt: 'Abrir na aula completa', en: 'Open in the full lesson' },
   play: { pt: 'Animar', en: 'Play' },
   pause: { pt: 'Pausar', en: 'Pause' },

@@ -11,3 +11,19 @@ export function watchConsole(page: Page): string[] {
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   return problems;
 }
+
+/**
+ * Makes every Content-Security-Policy violation of the page a console error (so `watchConsole`
+ * sees it): Chromium reports them to the inspector, not always to the console. Await it before
+ * the page is opened.
+ */
+export async function reportCspViolations(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (event) => {
+      console.error(
+        `CSP violation: ${event.effectiveDirective} blocked ${event.blockedURI || 'inline'}` +
+          ` at ${event.sourceFile}:${event.lineNumber}`,
+      );
+    });
+  });
+}

@@ -7,7 +7,9 @@ import type { Locator, Page } from '@playwright/test';
 export async function distinctColours(page: Page, target: Locator): Promise<number> {
   const png = await target.screenshot();
   return page.evaluate(async (base64) => {
-    const blob = await (await fetch(`data:image/png;base64,${base64}`)).blob();
+    // Decoded from the bytes, not fetched as a data: URL, which the site's policy (connect-src) forbids.
+    const bytes = Uint8Array.from(atob(base64), (char) => char.charCodeAt(0));
+    const blob = new Blob([bytes], { type: 'image/png' });
     const bitmap = await createImageBitmap(blob);
     const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
     const context = canvas.getContext('2d');

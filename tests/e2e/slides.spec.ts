@@ -6,13 +6,14 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import { slides } from '../../src/slides/manifest';
-import { watchConsole } from './console';
+import { reportCspViolations, watchConsole } from './console';
 import { distinctColours } from './pixels';
 
 const path = (slug: string, query = '') => `./slides/${slug}/${query}`;
 
 async function openSlide(page: Page, slug: string, query = ''): Promise<string[]> {
   const problems = watchConsole(page);
+  await reportCspViolations(page);
   await page.goto(path(slug, query));
   await expect(page.locator('.stage-canvas')).toBeVisible();
   return problems;
