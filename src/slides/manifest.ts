@@ -301,6 +301,15 @@ export const slides: readonly Slide[] = [
       en: 'θ = 2 acos q₀ loses precision near θ = 0 and its axis becomes 0/0; 2 atan2(|v|, q₀) does not.',
     },
   },
+  {
+    slug: 'spheres',
+    part: 'interpolation',
+    title: { pt: 'Esferas', en: 'Spheres' },
+    summary: {
+      pt: 'Um caminhante numa esfera tem duas direções e nenhum polo; cada passo é uma rotação da sua pose, e seguir sempre em frente o traz de volta.',
+      en: 'A walker on a sphere has two directions and no pole; every step is a rotation of its pose, and walking straight on brings it home.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */
