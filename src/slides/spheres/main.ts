@@ -518,8 +518,11 @@ mountSlide((context) => {
       ' ',
       value,
     );
-  const signed = (radians: number) =>
-    radians > 0 ? `+${formatAngle(radians)}` : formatAngle(radians);
+  /** An angle with its sign, + included (but not on one that shows as zero). */
+  const signed = (radians: number) => {
+    const text = formatAngle(radians);
+    return radians > 0 && /[1-9]/.test(text) ? `+${text}` : text;
+  };
 
   function changed(): void {
     url.save();
