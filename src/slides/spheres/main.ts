@@ -650,7 +650,7 @@ mountSlide((context) => {
       line(
         t({ pt: 'No globo (não para o caminhante):', en: 'On the globe (not for the walker):' }),
         t(
-          { pt: 'latitude {lat}, longitude {lon}', en: 'latitude {lat}, longitude {lon}' },
+          { pt: 'latitude {lat} e longitude {lon}', en: 'latitude {lat}, longitude {lon}' },
           {
             lat: formatAngle(latitude),
             lon:
