@@ -14,6 +14,7 @@ export * from './interpolate';
 export * from './matrix';
 export * from './complex';
 export * from './sphere';
+export * from './hypersphere';
 export * from './arcball';
 export * from './random';
 export * from './symbolic';

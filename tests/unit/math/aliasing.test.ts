@@ -179,6 +179,30 @@ const cases: Case[] = [
     call: f(math.stereographicProjection),
   },
   {
+    name: 'greatCirclePoint',
+    outSize: 4,
+    inputs: fc.tuple(unitQuat(), unitQuat(), finite(10)),
+    call: f(math.greatCirclePoint),
+  },
+  {
+    name: 'tangentAlongAxis',
+    outSize: 4,
+    inputs: fc.tuple(unitQuat(), unitVector()),
+    call: f(math.tangentAlongAxis),
+  },
+  {
+    name: 'greatArcBetween',
+    outSize: 4,
+    inputs: fc.tuple(unitQuat(), unitQuat()),
+    call: f(math.greatArcBetween),
+  },
+  {
+    name: 'clipToBall',
+    outSize: 3,
+    inputs: fc.tuple(vec3Arb(100), fc.double({ min: 0.1, max: 10, noNaN: true })),
+    call: f(math.clipToBall),
+  },
+  {
     name: 'arcballRotation',
     outSize: 4,
     inputs: fc.tuple(vec3Arb(1), vec3Arb(1)),
