@@ -301,6 +301,24 @@ export const slides: readonly Slide[] = [
       en: 'θ = 2 acos q₀ loses precision near θ = 0 and its axis becomes 0/0; 2 atan2(|v|, q₀) does not.',
     },
   },
+  {
+    slug: 'hyperspheres',
+    part: 'interpolation',
+    title: { pt: 'Hiperesferas', en: 'Hyperspheres' },
+    summary: {
+      pt: 'S³ desenhada em 3D: andar uma distância s sobre ela gira o objeto por 2s; de q a −q são 360°, e a mesma orientação.',
+      en: 'S³ drawn in 3D: walking a distance s on it turns the object by 2s; from q to −q is 360°, and the same orientation.',
+    },
+  },
+  {
+    slug: 'quaternion-interpolation',
+    part: 'interpolation',
+    title: { pt: 'Interpolação de quatérnios', en: 'Quaternion interpolation' },
+    summary: {
+      pt: 'Dois arcos ligam duas orientações em S³, um de menos e outro de mais de 180°; com p · q < 0, troque q por −q.',
+      en: 'Two arcs join two orientations on S³, one under and one over 180°; when p · q < 0, use −q instead of q.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */
