@@ -26,10 +26,16 @@ import {
   type Vec3,
 } from '../gl/geometry';
 import { lookAtPerspective, MeshRenderer } from '../gl/renderer';
-import { clipToBall, greatCircleRotation, projectGreatArc, stereographicProjection } from '../math';
+import {
+  clipToBall,
+  greatCircleRotation,
+  projectGreatArc,
+  STEREOGRAPHIC_INFINITY,
+  stereographicProjection,
+} from '../math';
 import { h } from './dom';
 import { legend } from './localized';
-import { formatNumber } from './format';
+import { formatNumber, formatScientific, formatTuple } from './format';
 import { onPreferencesChange } from './preferences';
 import { AXIS_ARROW, drawTranslucent, GlassSphere, Marker } from './sphere-scene';
 import { createStage, type Stage, type StageLabel } from './stage';
@@ -60,8 +66,8 @@ export const GREAT_SPHERE_NAMES: Record<GreatSphere, Bilingual> = {
   },
 };
 
-/** Past this distance from the origin (4D angle 2 atan 2.4 ≈ 135° from 1) the picture is cut. */
-export const CLIP_RADIUS = 2.4;
+/** Past this distance from the origin (4D angle 2 atan 2 ≈ 127° from 1) the picture is cut. */
+export const CLIP_RADIUS = 2;
 /** The share of the canvas's width the S³ picture takes; the model stands in the rest. */
 const PICTURE_SHARE = 0.66;
 const deg = (d: number) => (d * Math.PI) / 180;
@@ -157,7 +163,7 @@ export class HypersphereView {
         draw: (gl, frame, viewProjection) => this.draw(gl, frame, viewProjection),
         teardown: () => this.teardown(),
       },
-      { azimuth: deg(-30), elevation: deg(20), distance: 6.6, target: [0, 0, 0] },
+      { azimuth: deg(-30), elevation: deg(20), distance: 7.4, target: [0, 0, 0] },
     );
     this.caption = h('span', { className: 's3-model-caption' });
     this.infinity = h('span', { className: 's3-infinity-note' });
@@ -358,12 +364,14 @@ export class HypersphereView {
         stereographicProjection(at, point.q);
         const distance = Math.hypot(at[0] as number, at[1] as number, at[2] as number);
         const text =
-          distance > CLIP_RADIUS
-            ? t(
-                { pt: '{name} (longe: {distance})', en: '{name} (far: {distance})' },
-                { name: point.label, distance: formatNumber(Math.min(distance, 1e6), 1) },
-              )
-            : point.label;
+          distance >= STEREOGRAPHIC_INFINITY
+            ? t({ pt: '{name} (no infinito)', en: '{name} (at infinity)' }, { name: point.label })
+            : distance > CLIP_RADIUS
+              ? t(
+                  { pt: '{name} (longe: {distance})', en: '{name} (far: {distance})' },
+                  { name: point.label, distance: formatLength(distance) },
+                )
+              : point.label;
         return { text, className: point.className, at: () => this.clippedPosition(point.q) };
       }),
       ...(['x', 'y', 'z'] as const)
@@ -464,4 +472,24 @@ export class GreatSphereToggles {
   dispose(): void {
     for (const { toggle } of this.toggles) toggle.dispose();
   }
+}
+
+/** A projected distance: plain up to 10⁴, then in powers of ten (points very near −1). */
+function formatLength(distance: number): string {
+  return distance < 1e4 ? formatNumber(distance, 1) : formatScientific(distance, 1);
+}
+
+/**
+ * The projection P(q) as a readout: "(x; y; z)", in powers of ten when q is very near −1, and "∞"
+ * for −1 itself (it has no image).
+ */
+export function formatProjection(projected: ArrayLike<number>): string {
+  const x = projected[0] as number,
+    y = projected[1] as number,
+    z = projected[2] as number;
+  const distance = Math.sqrt(x * x + y * y + z * z);
+  if (distance >= STEREOGRAPHIC_INFINITY)
+    return t({ pt: '∞ (−1 não tem imagem)', en: '∞ (−1 has no image)' });
+  if (distance < 1e4) return formatTuple(projected, 3);
+  return `(${[x, y, z].map((c) => formatScientific(c, 2)).join(t({ pt: '; ', en: ', ' }))})`;
 }

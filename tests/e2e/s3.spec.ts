@@ -35,7 +35,7 @@ test.describe('hyperspheres', () => {
       pointFromLongitudeLatitude(new Float64Array(3), deg(-30), deg(10)),
       deg(200),
     );
-    const minusQ = q.map((c) => -c);
+    const minusQ = Float64Array.from(q, (c) => -c);
     const expected = stereographicProjection(new Float64Array(3), q);
     const expectedMinus = stereographicProjection(new Float64Array(3), minusQ);
     const shown = await numbers(page, '.s3-points', 'projected-q');

@@ -18,6 +18,7 @@ import { h } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';
 import {
   GREAT_SPHERES,
+  formatProjection,
   GreatSphereToggles,
   HypersphereView,
   type S3Arc,
@@ -276,11 +277,11 @@ mountSlide((context) => {
     const phi = angle4D([0, 0, 0, 1], walked);
     pointLines.replaceChildren(
       line('q =', formatQuaternion(q, 3)),
-      line('P(q) =', formatVector(projectedQ)),
+      line('P(q) =', formatProjection(projectedQ)),
       line('−q =', formatQuaternion(minusQ, 3)),
-      line('P(−q) =', formatVector(projectedMinusQ)),
+      line('P(−q) =', formatProjection(projectedMinusQ)),
       line('q(s) =', formatQuaternion(walked, 3)),
-      line('P(q(s)) =', formatVector(projectedWalked)),
+      line('P(q(s)) =', formatProjection(projectedWalked)),
       line(
         t({ pt: 'Ângulo 4D de 1 até q(s):', en: '4D angle from 1 to q(s):' }),
         `${formatAngle(phi)}, |P| = tan(φ/2) = ${formatNumber(Math.tan(phi / 2), 3)}`,

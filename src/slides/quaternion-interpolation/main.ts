@@ -293,6 +293,8 @@ mountSlide((context) => {
   }
 
   context.controls.append(
+    pPoint.element,
+    qPoint.element,
     h(
       'fieldset',
       {},
@@ -300,8 +302,6 @@ mountSlide((context) => {
       h('div', { className: 'button-row' }, shortest.element),
       player.element,
     ),
-    pPoint.element,
-    qPoint.element,
     sphereToggles.element,
   );
   context.readouts.append(
