@@ -23,6 +23,7 @@ import {
   HypersphereView,
   type S3Point,
 } from '../../ui/hypersphere-view';
+import { GreatCircleFigure } from '../../ui/great-circle-figure';
 import { actionButton, heading, legend } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
@@ -196,6 +197,7 @@ mountSlide((context) => {
   const arcs = h('div', { className: 'readout-lines' });
   const followed = h('p', { className: 'readout-line big-readout s3-followed' });
   const progress = h('div', { className: 'readout-lines' });
+  const circle = new GreatCircleFigure();
 
   function changed(save = true): void {
     update();
@@ -285,6 +287,7 @@ mountSlide((context) => {
         ),
       ),
     );
+    circle.show({ omega: omegaQ, followed: followsMinusQ() ? 'minus-q' : 'q', t: values.t });
     sphereToggles.sync();
     shortest.set(values.path === 'shortest');
     view.show(scene());
@@ -310,6 +313,7 @@ mountSlide((context) => {
     flag,
     arcs,
     followed,
+    circle.element,
     heading({ pt: 'Ao longo do arco', en: 'Along the arc' }),
     progress,
   );
