@@ -21,6 +21,20 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   return element;
 }
 
+const SVG_NAMESPACE = 'http://www.w3.org/2000/svg';
+
+/** An SVG element with attributes and, optionally, text (figures drawn in the readouts). */
+export function svg<K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attributes: Record<string, string | number>,
+  text?: string,
+): SVGElementTagNameMap[K] {
+  const element = document.createElementNS(SVG_NAMESPACE, tag);
+  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, String(value));
+  if (text !== undefined) element.textContent = text;
+  return element;
+}
+
 let counter = 0;
 /** A unique id for label/aria wiring. */
 export function uid(prefix: string): string {

@@ -5,21 +5,8 @@
  * the circle), each coloured by whether it turns less or more than 180° in 3D, the followed one
  * thicker, with the interpolated point on it. A true picture of the circle the S³ view shows bent.
  */
-import { h } from './dom';
+import { h, svg } from './dom';
 import { t } from './strings';
-
-const SVG = 'http://www.w3.org/2000/svg';
-
-function svg<K extends keyof SVGElementTagNameMap>(
-  tag: K,
-  attributes: Record<string, string | number>,
-  text?: string,
-): SVGElementTagNameMap[K] {
-  const element = document.createElementNS(SVG, tag);
-  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, String(value));
-  if (text !== undefined) element.textContent = text;
-  return element;
-}
 
 export interface GreatCircleState {
   /** The 4D angle from p to q, in [0, π]. */

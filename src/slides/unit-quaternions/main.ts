@@ -16,7 +16,7 @@ import {
   rotationAngleBetween,
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
+import { h, svg } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';
 import { heading } from '../../ui/localized';
 import { createModelStage } from '../../ui/model-stage';
@@ -42,18 +42,6 @@ const STATE = defineState({
   qa: angle({ default: deg(150), min: -TURN, max: TURN }),
   neg: boolean({ default: false }),
 });
-
-const SVG = 'http://www.w3.org/2000/svg';
-function svg<K extends keyof SVGElementTagNameMap>(
-  tag: K,
-  attributes: Record<string, string | number>,
-  text?: string,
-): SVGElementTagNameMap[K] {
-  const element = document.createElementNS(SVG, tag);
-  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, String(value));
-  if (text !== undefined) element.textContent = text;
-  return element;
-}
 
 mountSlide((context) => {
   const url = bindUrlState(STATE, context);
