@@ -62,7 +62,7 @@ test.describe('hyperspheres', () => {
     await page.getByRole('button', { name: 's = 360°' }).click();
     await expect(page.locator('.s3-turn')).toContainText('2s = 720.0°');
     await expect(page.locator('.degenerate-note')).toContainText('a 720° turn');
-    expect(page.url()).toContain('s=360');
+    await expect.poll(() => page.url()).toContain('s=360');
     expect(problems).toEqual([]);
   });
 });
@@ -89,7 +89,7 @@ test.describe('quaternion-interpolation', () => {
     // The two arcs reach the same orientation: together they turn a whole 360°.
     expect(short + long).toBeCloseTo(2 * Math.PI, 9);
     await expect(followed).toContainText('(> 180°)');
-    expect(page.url()).toContain('path=direct');
+    await expect.poll(() => page.url()).toContain('path=direct');
 
     // Negating q flips the sign of p · q; the direct path then is the short one.
     await page.getByRole('button', { name: /Replace q by −q/ }).click();
