@@ -60,7 +60,8 @@ export type FieldType =
   | 'vector3'
   | 'direction'
   | 'sequence'
-  | 'complex';
+  | 'complex'
+  | 'list';
 
 export interface Field<T> {
   readonly type: FieldType;
@@ -717,6 +718,76 @@ export function complex(options: {
 }
 
 /**
+ * A list of `minCount` to `maxCount` values of one field (the keys of an animation, say),
+ * `;`-separated in the URL, each item read and written by `item`. An item the item field refuses,
+ * a wrong count, or a list that breaks `rule` (times that must increase) makes the whole value
+ * invalid, and the default is used: a list is never silently shortened. A clamped or normalized
+ * item keeps its notice (the first one is reported).
+ */
+export function list<T>(
+  item: Field<T>,
+  options: {
+    default: readonly T[];
+    minCount: number;
+    maxCount: number;
+    /** What every item is, for messages ("a key: time,x,y,z,w"). */
+    what: Bilingual;
+    /** A check on the whole list: a message when it fails, null when it holds. */
+    rule?: (items: readonly T[]) => Bilingual | null;
+  },
+): Field<readonly T[]> {
+  const { minCount, maxCount, rule } = options;
+  checkBounds(minCount, maxCount, 'list');
+  const counted = (x: unknown): x is readonly T[] =>
+    Array.isArray(x) && x.length >= minCount && x.length <= maxCount;
+  const format = (items: readonly T[]) => items.map((v) => item.encode(v)).join(';');
+  const read = (raw: string, key: string): Decoded<readonly T[]> => {
+    const parts = raw.trim() === '' ? [] : raw.split(';');
+    const expected: Bilingual = {
+      pt: `de ${minCount} a ${maxCount} itens separados por ponto e vírgula, cada um ${options.what.pt}`,
+      en: `${minCount} to ${maxCount} items separated by semicolons, each ${options.what.en}`,
+    };
+    const fallback = format(fallbackItems);
+    if (parts.length < minCount || parts.length > maxCount)
+      return invalid(raw, key, expected, fallback, {
+        pt: ` Havia ${parts.length}.`,
+        en: ` There were ${parts.length}.`,
+      });
+    const items: T[] = [];
+    let note: { kind: 'clamped' | 'normalized'; message: Bilingual } | null = null;
+    for (const [i, part] of parts.entries()) {
+      const decoded = item.decode(part, `${key}[${i + 1}]`);
+      if (!decoded.ok)
+        return invalid(raw, key, expected, fallback, {
+          pt: ` Item ${i + 1}: ${decoded.message.pt}`,
+          en: ` Item ${i + 1}: ${decoded.message.en}`,
+        });
+      if ('kind' in decoded && !note) note = { kind: decoded.kind, message: decoded.message };
+      items.push(decoded.value);
+    }
+    const broken = rule?.(items);
+    if (broken)
+      return invalid(raw, key, expected, fallback, { pt: ` ${broken.pt}`, en: ` ${broken.en}` });
+    return note ? { ok: true, value: items, ...note } : { ok: true, value: items };
+  };
+  // The default as the item field writes and reads it, so the default is canonical too.
+  const fallbackItems: readonly T[] = options.default.map((v) => settle(item, v));
+  checkDefault(counted(fallbackItems) && !rule?.(fallbackItems), 'list', options.default);
+  return {
+    type: 'list',
+    default: fallbackItems,
+    decode: read,
+    encode(value) {
+      if (!counted(value)) return format(fallbackItems);
+      const text = format(value);
+      // Items the item field could not write come back as its default: check the rule again.
+      const again = read(text, '');
+      return again.ok ? text : format(fallbackItems);
+    },
+  };
+}
+
+/**
  * The value as a link gives it back, `decode(encode(value))`: a demo that stores this shows exactly
  * what a copied link reopens (an angle, say, goes through degrees with 4 decimals).
  */
@@ -730,13 +801,16 @@ export function settle<T>(field: Field<T>, value: T): T {
 
 const RESERVED = new Set<string>(RESERVED_KEYS);
 
-/** Percent-encodes for a query string, leaving commas readable; lone surrogates become U+FFFD. */
+/**
+ * Percent-encodes for a query string, leaving commas and semicolons (the list separator) readable;
+ * lone surrogates become U+FFFD.
+ */
 export function encodeQueryComponent(text: string): string {
   const wellFormed = text.replace(
     /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/g,
     '\uFFFD',
   );
-  return encodeURIComponent(wellFormed).replace(/%2C/gi, ',');
+  return encodeURIComponent(wellFormed).replace(/%2C/gi, ',').replace(/%3B/gi, ';');
 }
 
 function entries(search: string): [string, string][] {
