@@ -301,6 +301,27 @@ export const slides: readonly Slide[] = [
       en: 'θ = 2 acos q₀ loses precision near θ = 0 and its axis becomes 0/0; 2 atan2(|v|, q₀) does not.',
     },
   },
+  {
+    slug: 'lerp-slerp',
+    part: 'interpolation',
+    title: { pt: 'Lerp e slerp', en: 'Lerp and slerp' },
+    summary: {
+      pt: 'Lerp, nlerp e slerp correm entre as mesmas duas chaves: só o slerp gira com velocidade constante, e o lerp sai da esfera.',
+      en: 'Lerp, nlerp and slerp race between the same two keys: only slerp turns at a constant speed, and lerp leaves the sphere.',
+    },
+  },
+  {
+    slug: 'multi-key-interpolation',
+    part: 'interpolation',
+    title: {
+      pt: 'Interpolando mais que duas rotações',
+      en: 'Interpolating more than two rotations',
+    },
+    summary: {
+      pt: 'Slerps em sequência passam por todas as chaves, mas a velocidade angular salta em cada uma; o SQUAD a deixa contínua.',
+      en: 'Slerps in a row pass through every key, but the angular velocity jumps at each one; SQUAD keeps it continuous.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

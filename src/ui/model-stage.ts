@@ -21,6 +21,8 @@ export interface StageModel {
   label(): string;
   /** A unit axis drawn through it, or null for none. */
   axis?(): ReadonlyVec3 | null;
+  /** Its size relative to the others (default 1): a model shrunk by a non-unit quaternion. */
+  scale?(): number;
 }
 
 export interface ModelStageOptions {
@@ -86,7 +88,7 @@ export function createModelStage(
             model.mesh === 'cube' ? (cube as GpuMesh) : (airplane as GpuMesh),
             rotation,
             centre,
-            0.9,
+            0.9 * (model.scale?.() ?? 1),
           );
           const axis = model.axis?.();
           if (!axis) return;
