@@ -28,10 +28,15 @@ import {
   gimbalLockDistance,
   isProperEuler,
   quatFromEuler,
-  quatFromMat3,
   rotateVec3,
 } from '../../math';
-import { ArcballControl, FINE_KEY_STEP, KEY_STEP, type Ball } from '../../ui/arcball-control';
+import {
+  ArcballControl,
+  FINE_KEY_STEP,
+  KEY_STEP,
+  viewToWorldOf,
+  type Ball,
+} from '../../ui/arcball-control';
 import { ArcballOverlay, axisName } from '../../ui/arcball-overlay';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
@@ -83,23 +88,6 @@ const FRAME_NAME: Record<Exclude<Frame, 'none'>, Bilingual> = {
   body: { pt: 'do objeto', en: 'object' },
   world: { pt: 'do mundo', en: 'world' },
 };
-
-/** The camera's rotation from view coordinates (x right, y up, z toward the viewer) to world. */
-function viewToWorldOf(azimuth: number, elevation: number): Float64Array {
-  // lookAt with Z up: back = toward the eye, right = up × back, up' = back × right.
-  const back = [
-    Math.cos(elevation) * Math.cos(azimuth),
-    Math.cos(elevation) * Math.sin(azimuth),
-    Math.sin(elevation),
-  ];
-  const right = [-Math.sin(azimuth), Math.cos(azimuth), 0];
-  const up = [
-    (back[1] as number) * (right[2] as number) - (back[2] as number) * (right[1] as number),
-    (back[2] as number) * (right[0] as number) - (back[0] as number) * (right[2] as number),
-    (back[0] as number) * (right[1] as number) - (back[1] as number) * (right[0] as number),
-  ];
-  return quatFromMat3(new Float64Array(4), [...right, ...up, ...back]) as Float64Array;
-}
 
 /** How far the mesh reaches from its origin (the point it turns about). */
 function reach(mesh: Mesh): number {

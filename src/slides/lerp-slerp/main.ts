@@ -340,7 +340,7 @@ mountSlide((context) => {
           en: 'Angular speed |ω| along t',
         },
         x: { pt: 't', en: 't' },
-        y: { pt: `|ω| (${unitText} por unidade de t)`, en: `|ω| (${unitText} per unit of t)` },
+        y: { pt: `|ω| (${unitText}/t)`, en: `|ω| (${unitText}/t)` },
         series: both,
       }),
       createPlot({

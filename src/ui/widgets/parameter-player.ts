@@ -12,8 +12,8 @@ import { NumberSlider } from './number-slider';
 export interface ParameterPlayerOptions {
   readonly label: Bilingual;
   readonly value: number;
-  /** One pass from 0 to 1, in milliseconds. */
-  readonly durationMs?: number;
+  /** One pass from 0 to 1, in milliseconds; a function when it follows the demo (key times). */
+  readonly durationMs?: number | (() => number);
   /** The pause at 1 before starting again. */
   readonly restMs?: number;
   /**
@@ -31,7 +31,8 @@ export class ParameterPlayer {
   private startedAt = 0;
 
   constructor(private readonly options: ParameterPlayerOptions) {
-    const duration = options.durationMs ?? 4000;
+    const given = options.durationMs ?? 4000;
+    const durationOf = typeof given === 'number' ? () => given : given;
     const rest = options.restMs ?? 700;
     this.slider = new NumberSlider({
       label: options.label,
@@ -50,6 +51,7 @@ export class ParameterPlayer {
       },
     });
     const step = (time: number) => {
+      const duration = durationOf();
       if (!this.startedAt) this.startedAt = time - this.slider.value * duration;
       const t = Math.min(1, ((time - this.startedAt) % (duration + rest)) / duration);
       this.slider.set(t);
@@ -77,6 +79,11 @@ export class ParameterPlayer {
 
   get value(): number {
     return this.slider.value;
+  }
+
+  /** Shows a new t without calling onInput (the demo moved it: to a key, say). */
+  set(value: number): void {
+    this.slider.set(value);
   }
 
   dispose(): void {
