@@ -78,11 +78,6 @@ const STATE = defineState({
 const METHODS = ['lerp', 'nlerp', 'slerp'] as const;
 type Method = (typeof METHODS)[number];
 const COLORS: Record<Method, string> = { lerp: '#b03a2e', nlerp: '#8a5a00', slerp: '#1f7a6d' };
-const FORMULAS: Record<Method, string> = {
-  lerp: '(1 − t) A + t B',
-  nlerp: 'lerp / |lerp|',
-  slerp: 'slerp(A, B; t)',
-};
 /** Points per curve. */
 const SAMPLES = 201;
 

@@ -33,7 +33,8 @@ import { mountSlide } from '../../ui/shell';
 import { HIGHLIGHT, Marker, scaled } from '../../ui/sphere-scene';
 import { createStage, type StageLabel } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
-import { choice, defineState, integer, number } from '../../ui/url-state';
+import { angle, choice, defineState, integer, number } from '../../ui/url-state';
+import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
 import { ParameterPlayer } from '../../ui/widgets/parameter-player';
 import { createPlot, type Plot } from '../../ui/widgets/plot';
@@ -69,7 +70,8 @@ const KIND_COLORS: Record<SplineKind, { css: string; gl: Color }> = {
 };
 
 const STATE = defineState({
-  // First, so that the first typed field of the page is the animation's.
+  // The camera's turn about the vertical: dragging is the arcball's, so a slider turns the view.
+  view: angle({ default: deg(-58), min: -Math.PI, max: Math.PI }),
   u: number({ min: 0, max: 1, default: 0.35, step: 0.001 }),
   keys: keysField,
   key: integer({ min: 1, max: MAX_KEYS, default: 2 }),
@@ -123,7 +125,7 @@ mountSlide((context) => {
   const keyMarker = new Marker([0.2, 0.2, 0.22], 0.06);
   const selectedMarker = new Marker(HIGHLIGHT, 0.085);
   const noseMarker = new Marker([0.15, 0.15, 0.15], 0.05);
-  const viewToWorld = viewToWorldOf(CAMERA.azimuth, CAMERA.elevation);
+  let viewToWorld = viewToWorldOf(values.view, CAMERA.elevation);
   const worldToView = conjugate(new Float64Array(4), viewToWorld);
   const worldAxesInView = [0, 1, 2].map((i) =>
     rotateVec3(new Float64Array(3), worldToView, [
@@ -221,7 +223,7 @@ mountSlide((context) => {
         gl = undefined;
       },
     },
-    { ...CAMERA, target: [...CAMERA.target] },
+    { ...CAMERA, azimuth: values.view, target: [...CAMERA.target] },
     {
       orbit: false,
       hint: {
@@ -318,6 +320,24 @@ mountSlide((context) => {
   }
 
   // ——— Controls ———
+  const viewSlider = new AngleSlider({
+    label: { pt: 'Girar a vista (em torno de Z)', en: 'Turn the view (about Z)' },
+    axis: 'z',
+    minRadians: -Math.PI,
+    maxRadians: Math.PI,
+    valueRadians: values.view,
+    onInput: (radians) => {
+      values.view = radians;
+      url.save();
+      viewToWorld = viewToWorldOf(radians, CAMERA.elevation);
+      conjugate(worldToView, viewToWorld);
+      worldAxesInView.forEach((axis, i) =>
+        rotateVec3(axis, worldToView, [i === 0 ? 1 : 0, i === 1 ? 1 : 0, i === 2 ? 1 : 0]),
+      );
+      if (stage) stage.camera.azimuth = radians;
+      stage?.requestRender();
+    },
+  });
   const player = new ParameterPlayer({
     label: {
       pt: 'Animação (0 = primeira chave, 1 = última)',
@@ -545,6 +565,7 @@ mountSlide((context) => {
   }
 
   context.controls.append(
+    viewSlider.element,
     h(
       'fieldset',
       {},
@@ -748,6 +769,7 @@ mountSlide((context) => {
       plot?.dispose();
       player.dispose();
       kindChoice.dispose();
+      viewSlider.dispose();
     },
   };
 });
