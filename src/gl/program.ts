@@ -90,6 +90,8 @@ export interface ProgramSources {
   readonly fragment: string;
   /** Names of `out` variables to capture with transform feedback, interleaved. */
   readonly feedbackVaryings?: readonly string[];
+  /** Whether `#include` lines are pasted (default true); false for a student's own source. */
+  readonly includes?: boolean;
 }
 
 /**
@@ -98,8 +100,9 @@ export interface ProgramSources {
  * @throws ShaderError naming the shader, with the numbered source and the driver's message.
  */
 export function createProgram(gl: WebGL2RenderingContext, sources: ProgramSources): WebGLProgram {
-  const vertexSource = resolveIncludes(sources.vertex);
-  const fragmentSource = resolveIncludes(sources.fragment);
+  const includes = sources.includes ?? true;
+  const vertexSource = includes ? resolveIncludes(sources.vertex) : sources.vertex;
+  const fragmentSource = includes ? resolveIncludes(sources.fragment) : sources.fragment;
   const program = gl.createProgram();
   let vertex: WebGLShader | null = null;
   let fragment: WebGLShader | null = null;

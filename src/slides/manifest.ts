@@ -301,6 +301,15 @@ export const slides: readonly Slide[] = [
       en: 'θ = 2 acos q₀ loses precision near θ = 0 and its axis becomes 0/0; 2 atan2(|v|, q₀) does not.',
     },
   },
+  {
+    slug: 'exercise',
+    part: 'interpolation',
+    title: { pt: 'Tarefa', en: 'Exercise' },
+    summary: {
+      pt: 'Escreva o vertex shader que gira os vértices por um quatérnio uniforme: editor, prévia ao vivo, avaliação automática e os erros típicos reconhecidos.',
+      en: 'Write the vertex shader that turns the vertices by a quaternion uniform: an editor, a live preview, automatic grading and the typical mistakes recognised.',
+    },
+  },
 ];
 
 /** The path of a slide's page relative to the site's base, e.g. `slides/gimbal-lock/`. */

@@ -60,7 +60,9 @@ export type FieldType =
   | 'vector3'
   | 'direction'
   | 'sequence'
-  | 'complex';
+  | 'complex'
+  /** A page's own text field (its decode and encode written by the page). */
+  | 'text';
 
 export interface Field<T> {
   readonly type: FieldType;

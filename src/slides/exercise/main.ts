@@ -1,0 +1,804 @@
+/**
+ * Slide 32, "Tarefa": write a vertex shader that rotates the vertices by the quaternion uniform
+ * u_rotation. The student types GLSL (ES 3.00 or 1.00) in an editor; their shader draws the model
+ * live in its own WebGL context beside the reference rendering, compile errors show at their
+ * line, and a grader runs the shader through transform feedback on 245 cases (random, non-unit and
+ * the known poses) and names the typical mistakes by their output. The work is kept in
+ * localStorage and in the link (compressed).
+ */
+import 'katex/dist/katex.min.css';
+import { mat4 } from 'gl-matrix';
+import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { createAirplane, createAxisLines, createCube } from '../../gl/geometry';
+import { MeshRenderer } from '../../gl/renderer';
+import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math';
+import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/dom';
+import { formatNumber } from '../../ui/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/localized';
+import { getLanguage, onPreferencesChange } from '../../ui/preferences';
+import { formatVector } from '../../ui/quaternion-text';
+import { mountSlide, type DemoContext } from '../../ui/shell';
+import { directionAt, SpherePointSliders } from '../../ui/sphere-picker';
+import { axisLabels, createStage } from '../../ui/stage';
+import { t, type Bilingual } from '../../ui/strings';
+import { angle, choice, defineState, number, type Field } from '../../ui/url-state';
+import { AngleSlider } from '../../ui/widgets/angle-slider';
+import { Choice } from '../../ui/widgets/controls';
+import { NumberSlider } from '../../ui/widgets/number-slider';
+import { QuaternionReadout } from '../../ui/widgets/readouts';
+import {
+  diagnose,
+  expectedRotation,
+  gradeCases,
+  positionError,
+  TOLERANCE,
+  type Grade,
+} from './diagnosis';
+import type { GlslEditor } from './editor';
+import { checkSource } from './glsl-check';
+import type { EditorProblem } from './grader';
+import { decodeSource, encodeSource, MAX_LINK_CHARS } from './share';
+import { sandwichSource, solution100Source, solutionSource, starterSource } from './sources';
+import { StudentView } from './student-view';
+
+const deg = (d: number) => (d * Math.PI) / 180;
+const STORAGE_KEY = 'lesson.exercise.source';
+const BACKUP_KEY = 'lesson.exercise.before-link';
+/** Wait this long after the last keystroke before compiling. */
+const DEBOUNCE_MS = 350;
+const MODELS = ['airplane', 'cube'] as const;
+
+/** The shader in the link: base64url of its deflate-raw bytes (share.ts); '' for none. */
+const sourceField: Field<string> = {
+  type: 'text',
+  default: '',
+  decode(raw) {
+    if (/^[A-Za-z0-9_-]*$/.test(raw) && raw.length <= MAX_LINK_CHARS)
+      return { ok: true, value: raw };
+    return { ok: false, message: BAD_LINK };
+  },
+  encode: (value) => value,
+};
+
+const BAD_LINK: Bilingual = {
+  pt: 'O shader do link está corrompido (talvez cortado ao copiar) e não pôde ser lido; o editor mostra o seu último trabalho salvo.',
+  en: 'The shader in the link is corrupted (perhaps cut short when copied) and could not be read; the editor shows your last saved work.',
+};
+
+const STATE = defineState({
+  th: angle({ default: deg(60), min: deg(-360), max: deg(360) }),
+  lon: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
+  lat: angle({ default: deg(40), min: -Math.PI / 2, max: Math.PI / 2 }),
+  len: number({ default: 1, min: 0.5, max: 2, step: 0.05 }),
+  model: choice(MODELS, 'airplane'),
+  src: sourceField,
+});
+
+const CAMERA = { azimuth: deg(35), elevation: deg(22), distance: 7.5, target: [0, 0, 0] as const };
+const SCALE = { airplane: 1.1, cube: 1.25 };
+
+const MISTAKE_TEXT: Record<NonNullable<Grade['mistake']>, Bilingual> = {
+  inverse: {
+    pt: 'As saídas são a rotação inversa: o produto foi feito na ordem trocada, q⁻¹ p q em vez de q p q⁻¹ (ou o sinal do produto vetorial está trocado).',
+    en: 'The outputs are the inverse rotation: the product is in the wrong order, q⁻¹ p q instead of q p q⁻¹ (or the cross product has the wrong sign).',
+  },
+  'scalar-first': {
+    pt: 'As saídas batem com q lido com a parte escalar no primeiro componente. Aqui u_rotation guarda (x, y, z, w): a escalar é u_rotation.w e a parte vetorial u_rotation.xyz.',
+    en: 'The outputs match q read with the scalar as the first component. Here u_rotation holds (x, y, z, w): the scalar is u_rotation.w and the vector part u_rotation.xyz.',
+  },
+  'no-factor-2': {
+    pt: 'As saídas batem com t = u × v sem o fator 2. A forma certa é t = 2 (u × v), v′ = v + w t + u × t.',
+    en: 'The outputs match t = u × v without the factor 2. The right form is t = 2 (u × v), v′ = v + w t + u × t.',
+  },
+  'not-normalized': {
+    pt: 'Certo para q unitário, errado para |q| ≠ 1: normalize q antes (q = normalize(q)) ou use a inversa de verdade, q⁻¹ = q* / |q|².',
+    en: 'Right for a unit q, wrong for |q| ≠ 1: normalize q first (q = normalize(q)) or use the true inverse, q⁻¹ = q* / |q|².',
+  },
+  'ignores-uniform': {
+    pt: 'As saídas são os próprios vértices, sem girar: o shader não usa u_rotation.',
+    en: 'The outputs are the vertices themselves, unrotated: the shader does not use u_rotation.',
+  },
+  'not-finite': {
+    pt: 'Algumas saídas não são números finitos (NaN ou infinito): há uma divisão por zero ou uma raiz de negativo?',
+    en: 'Some outputs are not finite numbers (NaN or infinity): is there a division by zero or the root of a negative?',
+  },
+  unknown: {
+    pt: 'As saídas não batem com a rotação nem com nenhum dos erros típicos que o avaliador conhece. Compare o pior caso abaixo com a conta feita à mão.',
+    en: 'The outputs match neither the rotation nor any typical mistake the grader knows. Compare the worst case below with the sum done by hand.',
+  },
+};
+
+/** The driver's words as they came; the page's own in the reader's language. */
+function say(text: string | Bilingual): string {
+  return typeof text === 'string' ? text : t(text);
+}
+
+function readStorage(key: string): string | null {
+  try {
+    return localStorage.getItem(key);
+  } catch {
+    return null;
+  }
+}
+
+function writeStorage(key: string, value: string | null): void {
+  try {
+    if (value === null) localStorage.removeItem(key);
+    else localStorage.setItem(key, value);
+  } catch {
+    // Private mode or full storage: the link still carries the work.
+  }
+}
+
+function isStarter(source: string): boolean {
+  return source === starterSource('pt') || source === starterSource('en');
+}
+
+function createExerciseDemo(context: DemoContext) {
+  const url = bindUrlState(STATE, context);
+  const values = url.values;
+  const cleanups: (() => void)[] = [];
+  const listen = (fn: () => void) => cleanups.push(onPreferencesChange(fn));
+  context.stage.closest('.demo')?.classList.add('exercise-demo');
+
+  // ——— The quaternion sent as u_rotation ———
+  const rotation = new Float64Array(4);
+  const unitRotation = new Float64Array(4);
+  const computeRotation = () => {
+    quatFromAxisAngle(unitRotation, directionAt(values.lon, values.lat), values.th);
+    for (let i = 0; i < 4; i++) rotation[i] = values.len * (unitRotation[i] as number);
+    normalizeQuat(unitRotation, rotation);
+  };
+  computeRotation();
+
+  // ——— The two views: the reference (the site's shader) and the student's ———
+  const referenceHost = h('div', { className: 'exercise-view' });
+  const studentHost = h('div', { className: 'exercise-view' });
+  const referenceCaption = h('p', { className: 'exercise-view-caption' });
+  const studentCaption = h('p', { className: 'exercise-view-caption' });
+  const studentState = h('p', { className: 'exercise-view-state', role: 'status' });
+  context.stage.append(h('div', { className: 'exercise-views' }, referenceHost, studentHost));
+
+  let renderer: MeshRenderer | undefined;
+  let meshes: Record<'airplane' | 'cube' | 'axes', GpuMesh> | undefined;
+  const geometry = { airplane: createAirplane(), cube: createCube(1), axes: createAxisLines(1.6) };
+  referenceHost.append(referenceCaption);
+  const stage = createStage(
+    referenceHost,
+    {
+      pt: 'A referência: o modelo girado pelo shader do site, com os eixos do mundo.',
+      en: 'The reference: the model turned by the site’s shader, with the world axes.',
+    },
+    {
+      setup(gl) {
+        renderer = new MeshRenderer(gl);
+        meshes = {
+          airplane: createGpuMesh(gl, geometry.airplane),
+          cube: createGpuMesh(gl, geometry.cube),
+          axes: createGpuMesh(gl, geometry.axes),
+        };
+      },
+      draw(gl, _frame, viewProjection) {
+        gl.clearColor(0.97, 0.965, 0.95, 1);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        if (!renderer || !meshes) return;
+        renderer.begin(viewProjection, { ambient: 0.6 });
+        renderer.draw(meshes.axes);
+        renderer.begin(viewProjection);
+        renderer.draw(meshes[values.model], unitRotation, [0, 0, 0], SCALE[values.model]);
+        mat4.copy(studentViewProjection, viewProjection);
+        student.requestRender();
+      },
+      teardown() {
+        renderer?.dispose();
+        if (meshes) for (const mesh of Object.values(meshes)) mesh.dispose();
+        meshes = undefined;
+      },
+    },
+    { ...CAMERA, target: [...CAMERA.target] },
+  );
+  stage?.setLabels(axisLabels(1.6));
+
+  const studentViewProjection = mat4.create();
+  const student = new StudentView(
+    () => ({
+      viewProjection: studentViewProjection,
+      model: values.model,
+      rotation,
+      scale: SCALE,
+    }),
+    {
+      onLost(blamed) {
+        lostMessage = blamed
+          ? {
+              pt: 'O contexto WebGL do seu shader foi perdido logo depois de ele entrar (um shader que demora demais faz o navegador reiniciar a GPU). Ele foi deixado de lado até você editar; a vista volta com o shader anterior.',
+              en: 'Your shader’s WebGL context was lost right after it went in (a shader that takes too long makes the browser reset the GPU). It was set aside until you edit; the view comes back with the previous shader.',
+            }
+          : {
+              pt: 'O contexto WebGL do seu shader foi perdido; a vista está sendo refeita.',
+              en: 'Your shader’s WebGL context was lost; the view is being rebuilt.',
+            };
+        renderStudentState();
+        context.announce(t(lostMessage));
+      },
+      onRecovered(source) {
+        lostMessage = {
+          pt: 'A vista do seu shader voltou depois da perda do contexto WebGL.',
+          en: 'Your shader’s view is back after the WebGL context was lost.',
+        };
+        studentHost.querySelector('.student-frame')?.replaceChildren(student.canvas);
+        labelStudentCanvas();
+        if (source === null) lastGood = null;
+        renderStudentState();
+        student.requestRender();
+        // The blamed source is still in the editor: show why it is not drawn.
+        check();
+      },
+    },
+  );
+  studentHost.append(studentCaption, student.element, studentState);
+  if (stage) stage.onCameraChange = () => stage.requestRender();
+  let lostMessage: Bilingual | null = null;
+  /** The source drawing in the student's view, or null. */
+  let lastGood: string | null = null;
+
+  const labelStudentCanvas = () =>
+    student.canvas.setAttribute(
+      'aria-label',
+      t({
+        pt: 'O seu shader: o mesmo modelo, girado pelo vertex shader do editor.',
+        en: 'Your shader: the same model, turned by the editor’s vertex shader.',
+      }),
+    );
+  const renderCaptions = () => {
+    referenceCaption.textContent = t({
+      pt: 'Referência (shader do site)',
+      en: 'Reference (the site’s shader)',
+    });
+    studentCaption.textContent = t({ pt: 'O seu shader', en: 'Your shader' });
+    labelStudentCanvas();
+  };
+  renderCaptions();
+  listen(renderCaptions);
+
+  // ——— Controls: the quaternion (axis, angle, length) and the model ———
+  const changed = () => {
+    computeRotation();
+    url.save();
+    renderReadouts();
+    stage?.requestRender();
+    student.requestRender();
+    context.announce(quaternionReadout.summary());
+  };
+  const angleSlider = new AngleSlider({
+    label: { pt: 'Ângulo θ', en: 'Angle θ' },
+    minRadians: deg(-360),
+    maxRadians: deg(360),
+    valueRadians: values.th,
+    onInput: (value) => {
+      values.th = value;
+      changed();
+    },
+  });
+  const axisSliders = new SpherePointSliders(
+    { pt: 'Eixo a', en: 'Axis a' },
+    values.lon,
+    values.lat,
+    (lon, lat) => {
+      values.lon = lon;
+      values.lat = lat;
+      changed();
+    },
+    { title: { pt: 'Eixo a da rotação', en: 'Rotation axis a' } },
+  );
+  const lengthSlider = new NumberSlider({
+    label: { pt: 'Comprimento |q|', en: 'Length |q|' },
+    min: 0.5,
+    max: 2,
+    step: 0.05,
+    digits: 2,
+    value: values.len,
+    onInput: (value) => {
+      values.len = value;
+      changed();
+    },
+  });
+  const models = new Choice(
+    { pt: 'Modelo', en: 'Model' },
+    [
+      { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
+      { value: 'cube', label: { pt: 'Cubo com letras', en: 'Lettered cube' } },
+    ],
+    values.model,
+    (value) => {
+      values.model = value;
+      url.save();
+      stage?.requestRender();
+      student.requestRender();
+    },
+  );
+  context.controls.append(
+    h(
+      'fieldset',
+      {},
+      legend({ pt: 'O quatérnio u_rotation', en: 'The quaternion u_rotation' }),
+      angleSlider.element,
+      lengthSlider.element,
+    ),
+    axisSliders.element,
+    models.element,
+  );
+
+  // ——— Readouts: what the shader receives, and where +X must land ———
+  const quaternionReadout = new QuaternionReadout(4);
+  const uniformLine = h('p', { className: 'readout-line uniform-line' });
+  const lengthLine = h('p', { className: 'readout-line length-line' });
+  const markerLine = h('p', { className: 'readout-line marker-line' });
+  context.readouts.append(
+    heading({ pt: 'O que o shader recebe', en: 'What the shader receives' }),
+    quaternionReadout.element,
+    uniformLine,
+    lengthLine,
+    markerLine,
+  );
+  const marker = new Float64Array(3);
+  function renderReadouts(): void {
+    quaternionReadout.set(rotation);
+    const language = getLanguage();
+    const parts = Array.from(rotation, (c) => formatNumber(c, 4, language));
+    uniformLine.textContent = `u_rotation = vec4(${parts.join(language === 'pt' ? '; ' : ', ')})`;
+    lengthLine.textContent = t(
+      {
+        pt: '|q| = {length}: a rotação certa é por q/|q|, o mesmo giro de q unitário.',
+        en: '|q| = {length}: the right rotation is by q/|q|, the same turn as the unit q.',
+      },
+      { length: formatNumber(values.len, 2) },
+    );
+    rotateVec3(marker, unitRotation, [1, 0, 0]);
+    markerLine.textContent = t(
+      {
+        pt: 'O vértice (1; 0; 0) deve ir para {p}.',
+        en: 'The vertex (1, 0, 0) must go to {p}.',
+      },
+      { p: formatVector(marker, 4) },
+    );
+  }
+  renderReadouts();
+  listen(renderReadouts);
+
+  // ——— The editor, its status, the grader ———
+  const editorHost = h('div', { className: 'exercise-editor', 'data-loading': 'true' });
+  const status = h('p', { className: 'exercise-status', role: 'status' });
+  const keyHelp = paragraph(
+    {
+      pt: 'No editor, Tab indenta. Para sair dele com o teclado, aperte Esc e depois Tab (ou Ctrl+M, no Mac Alt+Shift+M, para que Tab passe a mover o foco).',
+      en: 'In the editor, Tab indents. To leave it by keyboard, press Esc then Tab (or Ctrl+M, Alt+Shift+M on a Mac, to make Tab move the focus).',
+    },
+    'key-help',
+  );
+  const gradeBox = h('section', { className: 'exercise-grade', 'aria-live': 'polite' });
+  const confirmBox = h('div', { className: 'exercise-confirm', role: 'group', hidden: true });
+  const restoreButton = actionButton(
+    { pt: 'Voltar ao meu shader salvo', en: 'Back to my saved shader' },
+    () => {
+      const saved = readStorage(BACKUP_KEY);
+      if (saved === null) return;
+      writeStorage(BACKUP_KEY, null);
+      restoreButton.hidden = true;
+      editor?.setText(saved);
+      if (!editor) setSource(saved);
+    },
+  );
+  restoreButton.hidden = readStorage(BACKUP_KEY) === null;
+  const resetButton = actionButton({ pt: 'Recomeçar do modelo…', en: 'Reset to starter…' }, () =>
+    askFirst(
+      {
+        pt: 'Trocar o seu shader pelo modelo inicial? O texto atual se perde (dá para desfazer com Ctrl+Z no editor).',
+        en: 'Replace your shader with the starter? The current text is lost (Ctrl+Z in the editor undoes it).',
+      },
+      { pt: 'Sim, recomeçar', en: 'Yes, reset' },
+      () => editor?.setText(starterSource(getLanguage())),
+    ),
+  );
+  const toolbar = h(
+    'div',
+    { className: 'button-row exercise-toolbar' },
+    resetButton,
+    restoreButton,
+  );
+  context.wide.append(
+    h(
+      'section',
+      { className: 'exercise-work' },
+      heading({ pt: 'O seu vertex shader', en: 'Your vertex shader' }),
+      keyHelp,
+      toolbar,
+      confirmBox,
+      editorHost,
+      status,
+      gradeBox,
+      solutionPanel(),
+    ),
+  );
+
+  /** An in-page "are you sure?" that takes the focus and gives it back. */
+  function askFirst(question: Bilingual, yes: Bilingual, action: () => void): void {
+    const opener = document.activeElement as HTMLElement | null;
+    const id = 'exercise-confirm-question';
+    const text = h('p', { id }, t(question));
+    const close = () => {
+      confirmBox.hidden = true;
+      confirmBox.replaceChildren();
+      opener?.focus();
+    };
+    const yesButton = h('button', { type: 'button', className: 'danger' }, t(yes));
+    const noButton = h('button', { type: 'button' }, t({ pt: 'Cancelar', en: 'Cancel' }));
+    yesButton.addEventListener('click', () => {
+      close();
+      action();
+    });
+    noButton.addEventListener('click', close);
+    confirmBox.onkeydown = (event) => {
+      if (event.key === 'Escape') {
+        event.stopPropagation();
+        close();
+      }
+    };
+    confirmBox.setAttribute('aria-labelledby', id);
+    confirmBox.replaceChildren(text, h('div', { className: 'button-row' }, yesButton, noButton));
+    confirmBox.hidden = false;
+    noButton.focus();
+  }
+
+  let editor: GlslEditor | null = null;
+  let source = readStorage(STORAGE_KEY) ?? starterSource(getLanguage());
+  let timer = 0;
+  let encodeTurn = 0;
+  let problems: EditorProblem[] = [];
+  let statusText: Bilingual = { pt: 'Carregando o editor…', en: 'Loading the editor…' };
+  let grade: Grade | null = null;
+  let gradeOutputs: number[][] = [];
+  let gradeNote: Bilingual | null = null;
+  const cases = gradeCases();
+
+  function setSource(next: string): void {
+    source = next;
+    writeStorage(STORAGE_KEY, isStarter(next) ? null : next);
+    window.clearTimeout(timer);
+    timer = window.setTimeout(check, DEBOUNCE_MS);
+    void updateLink(next);
+  }
+
+  async function updateLink(next: string): Promise<void> {
+    const turn = ++encodeTurn;
+    const encoded = isStarter(next) ? '' : await encodeSource(next);
+    if (turn !== encodeTurn) return;
+    values.src = encoded.length <= MAX_LINK_CHARS ? encoded : '';
+    url.save();
+  }
+
+  /** Checks, compiles and grades the source now in the editor. */
+  function check(): void {
+    window.clearTimeout(timer);
+    const text = source;
+    const checked = checkSource(text);
+    grade = null;
+    gradeNote = null;
+    if (checked.problems.length > 0) {
+      problems = checked.problems.map((p) => ({ line: p.line, text: p.message }));
+      statusText = {
+        pt: 'Recusado antes de compilar (veja as marcas no editor). O último shader bom continua na tela.',
+        en: 'Refused before compiling (see the marks in the editor). The last good shader stays on screen.',
+      };
+      gradeNote = { pt: 'Não avaliado.', en: 'Not graded.' };
+    } else if (student.hung.has(text)) {
+      problems = [
+        {
+          line: 1,
+          text: {
+            pt: 'Este shader fez o contexto WebGL se perder; edite-o para tentar de novo.',
+            en: 'This shader made the WebGL context get lost; edit it to try again.',
+          },
+        },
+      ];
+      statusText = {
+        pt: 'Deixado de lado: o contexto se perdeu com este shader.',
+        en: 'Set aside: the context was lost with this shader.',
+      };
+    } else if (!student.available) {
+      problems = [];
+      statusText = {
+        pt: 'Sem WebGL2 para o seu shader neste navegador.',
+        en: 'No WebGL2 for your shader in this browser.',
+      };
+    } else {
+      const built = student.install(text, checked.version);
+      if (!built.ok) {
+        problems = [...built.problems];
+        statusText = {
+          pt: 'Erro de compilação (veja as marcas no editor). O último shader bom continua na tela.',
+          en: 'Compile error (see the marks in the editor). The last good shader stays on screen.',
+        };
+        gradeNote = { pt: 'Não avaliado.', en: 'Not graded.' };
+      } else {
+        problems = [];
+        lastGood = text;
+        lostMessage = null;
+        const version = checked.version === '300 es' ? 'GLSL ES 3.00' : 'GLSL ES 1.00';
+        statusText = {
+          pt: `Compilou (${version}) e está na tela.`,
+          en: `Compiled (${version}) and on screen.`,
+        };
+        const outputs = student.grade(cases);
+        grade = outputs ? diagnose(cases, outputs) : null;
+        gradeOutputs = outputs ?? [];
+      }
+    }
+    renderWork();
+  }
+
+  function renderWork(): void {
+    editor?.setProblems(problems.map((p) => ({ line: p.line, message: say(p.text) })));
+    const lines = problems.map(
+      (p) => `${t({ pt: 'Linha', en: 'Line' })} ${p.line}: ${say(p.text)}`,
+    );
+    status.replaceChildren(
+      h('strong', {}, t(statusText)),
+      ...(lines.length > 0
+        ? [h('ul', { className: 'exercise-problems' }, ...lines.map((l) => h('li', {}, l)))]
+        : []),
+    );
+    status.classList.toggle('bad', problems.length > 0);
+    renderStudentState();
+    renderGrade();
+  }
+
+  function renderStudentState(): void {
+    studentState.textContent = lostMessage
+      ? t(lostMessage)
+      : lastGood === null
+        ? t({
+            pt: 'Nenhum shader seu compilou ainda.',
+            en: 'None of your shaders has compiled yet.',
+          })
+        : '';
+    studentState.hidden = studentState.textContent === '';
+  }
+
+  function renderGrade(): void {
+    const title = heading({ pt: 'Avaliação', en: 'Grade' });
+    if (!grade) {
+      gradeBox.replaceChildren(
+        title,
+        h('p', {}, t(gradeNote ?? { pt: 'Ainda não avaliado.', en: 'Not graded yet.' })),
+      );
+      return;
+    }
+    const g = grade;
+    const language = getLanguage();
+    const n = (x: number) => formatNumber(x, 4, language);
+    const vec = (v: readonly number[]) => `(${v.map(n).join(language === 'pt' ? '; ' : ', ')})`;
+    const verdict = h(
+      'p',
+      { className: `exercise-verdict ${g.pass ? 'good' : 'bad'}` },
+      g.pass
+        ? t(
+            {
+              pt: '✓ Passou: {passed} de {total} casos certos.',
+              en: '✓ Pass: {passed} of {total} cases right.',
+            },
+            { passed: g.passed, total: g.total },
+          )
+        : t(
+            {
+              pt: '✗ Não passou: {passed} de {total} casos certos.',
+              en: '✗ Fail: {passed} of {total} cases right.',
+            },
+            { passed: g.passed, total: g.total },
+          ),
+    );
+    const groups = h(
+      'p',
+      { className: 'exercise-groups' },
+      t(
+        {
+          pt: 'q unitários aleatórios: {r}; q não unitários: {s}; poses conhecidas: {p}. Tolerância 2 × 10⁻⁴ em gl_Position, capturado por transform feedback.',
+          en: 'Random unit q: {r}; non-unit q: {s}; known poses: {p}. Tolerance 2 × 10⁻⁴ on gl_Position, captured by transform feedback.',
+        },
+        {
+          r: `${g.groups.random.passed}/${g.groups.random.total}`,
+          s: `${g.groups.scaled.passed}/${g.groups.scaled.total}`,
+          p: `${g.groups.pose.passed}/${g.groups.pose.total}`,
+        },
+      ),
+    );
+    const children: Node[] = [title, verdict, groups];
+    if (g.mistake)
+      children.push(
+        h(
+          'p',
+          { className: 'exercise-mistake', 'data-mistake': g.mistake },
+          t(MISTAKE_TEXT[g.mistake]),
+        ),
+      );
+    const w = g.worst;
+    const row = (label: Bilingual, value: string) =>
+      h('tr', {}, h('th', { scope: 'row' }, t(label)), h('td', {}, value));
+    children.push(
+      h(
+        'table',
+        { className: 'exercise-worst' },
+        h('caption', {}, t({ pt: 'O pior caso', en: 'The worst case' })),
+        h(
+          'tbody',
+          {},
+          row({ pt: 'u_rotation (x, y, z, w)', en: 'u_rotation (x, y, z, w)' }, vec(w.q)),
+          row({ pt: 'a_position', en: 'a_position' }, vec(w.v)),
+          row({ pt: 'esperado (xyz, w = 1)', en: 'expected (xyz, w = 1)' }, vec(w.expected)),
+          row({ pt: 'gl_Position obtido', en: 'gl_Position got' }, vec(w.got)),
+          row(
+            { pt: 'erro', en: 'error' },
+            Number.isFinite(w.error) ? w.error.toExponential(1) : '∞',
+          ),
+        ),
+      ),
+    );
+    // The known poses of the WebGL tests, one by one.
+    const poses = cases.flatMap((c, i) =>
+      c.kind === 'pose' ? [{ c, got: gradeOutputs[i] ?? [] }] : [],
+    );
+    children.push(
+      h(
+        'p',
+        { className: 'exercise-poses-title' },
+        t({ pt: 'Poses conhecidas:', en: 'Known poses:' }),
+      ),
+      h(
+        'ul',
+        { className: 'exercise-poses' },
+        ...poses.map(({ c, got }) => {
+          const right = positionError(got, expectedRotation(c.q, c.v)) <= TOLERANCE;
+          return h(
+            'li',
+            { className: right ? 'good' : 'bad' },
+            `${right ? '✓' : '✗'} ${c.name ?? ''}, v = ${vec(c.v)} → ${vec(got.slice(0, 3))}`,
+          );
+        }),
+      ),
+    );
+    gradeBox.replaceChildren(...children);
+    context.announce(verdict.textContent ?? '');
+  }
+
+  function solutionPanel(): HTMLElement {
+    const details = h('details', { className: 'exercise-solution' });
+    const summary = h('summary', {});
+    const body = h('div', {});
+    details.append(summary, body);
+    const render = () => {
+      const language = getLanguage();
+      summary.textContent = t({ pt: 'Mostrar a solução', en: 'Show solution' });
+      const use = (text: string) => {
+        const button = h(
+          'button',
+          { type: 'button' },
+          t({ pt: 'Pôr no editor…', en: 'Put in the editor…' }),
+        );
+        button.addEventListener('click', () =>
+          askFirst(
+            {
+              pt: 'Trocar o seu shader por esta solução? (Ctrl+Z no editor desfaz.)',
+              en: 'Replace your shader with this solution? (Ctrl+Z in the editor undoes it.)',
+            },
+            { pt: 'Sim, trocar', en: 'Yes, replace' },
+            () => editor?.setText(text),
+          ),
+        );
+        return button;
+      };
+      body.replaceChildren(
+        h(
+          'p',
+          {},
+          t({
+            pt: 'A forma barata: com u = q.xyz e w = q.w, t = 2 (u × v) e v′ = v + w t + u × t. São dois produtos vetoriais (12 multiplicações), em vez dos dois produtos de Hamilton do sanduíche (32). Ela vale só para |q| = 1, por isso o normalize na primeira linha.',
+            en: 'The cheap form: with u = q.xyz and w = q.w, t = 2 (u × v) and v′ = v + w t + u × t. That is two cross products (12 multiplications) instead of the sandwich’s two Hamilton products (32). It holds only for |q| = 1, hence the normalize on the first line.',
+          }),
+        ),
+        h(
+          'pre',
+          { className: 'exercise-code', tabindex: 0 },
+          h('code', {}, solutionSource(language)),
+        ),
+        use(solutionSource(language)),
+        h(
+          'p',
+          {},
+          t({
+            pt: 'O sanduíche literal, p′ = q p q⁻¹ com p = ⟨0, v⟩: dois produtos de Hamilton e a inversa de verdade q⁻¹ = q*/|q|², que vale para qualquer q ≠ 0 (a escala de q se cancela). Expandindo esses produtos com |q| = 1 chega-se à forma barata.',
+            en: 'The literal sandwich, p′ = q p q⁻¹ with p = ⟨0, v⟩: two Hamilton products and the true inverse q⁻¹ = q*/|q|², which holds for any q ≠ 0 (the scale of q cancels). Expanding those products with |q| = 1 gives the cheap form.',
+          }),
+        ),
+        h(
+          'pre',
+          { className: 'exercise-code', tabindex: 0 },
+          h('code', {}, sandwichSource(language)),
+        ),
+        use(sandwichSource(language)),
+        h(
+          'p',
+          {},
+          t({
+            pt: 'Para WebGL1 (GLSL ES 1.00): sem a linha #version, attribute no lugar de in e varying no lugar de out.',
+            en: 'For WebGL1 (GLSL ES 1.00): no #version line, attribute instead of in and varying instead of out.',
+          }),
+        ),
+        h(
+          'pre',
+          { className: 'exercise-code', tabindex: 0 },
+          h('code', {}, solution100Source(language)),
+        ),
+        use(solution100Source(language)),
+      );
+    };
+    render();
+    listen(render);
+    return details;
+  }
+
+  // ——— Start: the link's shader, or the saved one, or the starter ———
+  const linked = values.src;
+  const start = async () => {
+    if (linked !== '') {
+      const decoded = await decodeSource(linked);
+      if (decoded.ok) {
+        const saved = readStorage(STORAGE_KEY);
+        if (saved !== null && saved !== decoded.source) {
+          writeStorage(BACKUP_KEY, saved);
+          restoreButton.hidden = false;
+        }
+        source = decoded.source;
+        writeStorage(STORAGE_KEY, isStarter(source) ? null : source);
+      } else {
+        const notices = STATE.parse(location.search).notices.map((n) => n.message);
+        context.showNotices([...notices, BAD_LINK]);
+        values.src = '';
+        void updateLink(source);
+      }
+    }
+    check();
+    const { createGlslEditor } = await import('./editor');
+    if (disposed) return;
+    editor = createGlslEditor(editorHost, {
+      doc: source,
+      label: t({ pt: 'Código do vertex shader (GLSL)', en: 'Vertex shader source (GLSL)' }),
+      onChange: setSource,
+    });
+    editorHost.removeAttribute('data-loading');
+    listen(() =>
+      editor?.setLabel(
+        t({ pt: 'Código do vertex shader (GLSL)', en: 'Vertex shader source (GLSL)' }),
+      ),
+    );
+    renderWork();
+  };
+  let disposed = false;
+  void start();
+  listen(renderWork);
+
+  return {
+    dispose() {
+      disposed = true;
+      window.clearTimeout(timer);
+      editor?.destroy();
+      student.dispose();
+      stage?.dispose();
+      for (const widget of [angleSlider, axisSliders, lengthSlider, models, quaternionReadout])
+        widget.dispose();
+      for (const cleanup of cleanups) cleanup();
+    },
+  };
+}
+
+mountSlide(createExerciseDemo);
