@@ -71,6 +71,9 @@ export function createGlslEditor(
         syntaxHighlighting(defaultHighlightStyle, { fallback: true }),
         lintGutter(),
         EditorState.tabSize.of(2),
+        // Long lines wrap and the editor grows with its text: nothing scrolls inside it (a phone
+        // has no room for a second scrollbar, and a scroll region needs a keyboard way in).
+        EditorView.lineWrapping,
         keymap.of([...defaultKeymap, ...historyKeymap, ...lintKeymap, indentWithTab]),
         label.of(attributes(options.label)),
         EditorView.updateListener.of((update) => {
