@@ -140,6 +140,13 @@ test('an oversize source and an unbounded loop are refused before compiling', as
   );
   await expect(status).toContainText('“while” loops are not accepted');
   await expect(page.locator('.exercise-grade')).toContainText('Not graded.');
+  // Tab indents inside the editor; Escape then Tab leaves it (CodeMirror's convention).
+  const content = page.locator('.exercise-editor .cm-content');
+  await content.press('Tab');
+  await expect(content).toBeFocused();
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('Tab');
+  await expect(content).not.toBeFocused();
 });
 
 test('the work survives a reload and travels in a link; a bad link gives a notice; reset asks first', async ({
