@@ -61,7 +61,9 @@ export type FieldType =
   | 'direction'
   | 'sequence'
   | 'complex'
-  | 'list';
+  | 'list'
+  /** A page's own text field (its decode and encode written by the page). */
+  | 'text';
 
 export interface Field<T> {
   readonly type: FieldType;
