@@ -27,6 +27,21 @@ export const CONTENT_SECURITY_POLICY = [
   "form-action 'none'",
 ].join('; ');
 
+/**
+ * Pages whose `<style>` elements are made at run time, and that therefore also allow inline style
+ * elements: the exercise's code editor (CodeMirror 6 writes its theme into a `<style>`; a nonce
+ * cannot be given in a static page). Scripts stay 'self' there too.
+ */
+const INLINE_STYLE_PAGES = ['slides/exercise/'];
+
+/** The policy of one page, by its path in the site (`slides/exercise/index.html`). */
+export function policyFor(path: string): string {
+  const inlineStyles = INLINE_STYLE_PAGES.some((page) => path.replace(/^\//, '').startsWith(page));
+  return inlineStyles
+    ? CONTENT_SECURITY_POLICY.replace("style-src 'self'", "style-src 'self' 'unsafe-inline'")
+    : CONTENT_SECURITY_POLICY;
+}
+
 /** Adds the policy to the site's pages in the build; the test harness pages are left alone. */
 export function contentSecurityPolicy(): Plugin {
   return {
@@ -36,7 +51,7 @@ export function contentSecurityPolicy(): Plugin {
       order: 'post',
       handler(html, context) {
         if (context.path.includes('/tests/')) return html;
-        const meta = `<meta http-equiv="Content-Security-Policy" content="${CONTENT_SECURITY_POLICY}" />`;
+        const meta = `<meta http-equiv="Content-Security-Policy" content="${policyFor(context.path)}" />`;
         // Right after the charset, which must come first; before every script either way.
         const charset = /<meta charset="[^"]*"\s*\/?>/i.exec(html);
         if (!charset) return html.replace(/<head>/i, `<head>\n    ${meta}`);

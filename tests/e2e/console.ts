@@ -1,9 +1,13 @@
 import type { Page } from '@playwright/test';
 
+const PLAYWRIGHT_BLOCKED_WORKER = 'Service Worker registration blocked by Playwright';
+
 /** Collects console errors and warnings and uncaught page errors, for a test to assert none. */
 export function watchConsole(page: Page): string[] {
   const problems: string[] = [];
   page.on('console', (message) => {
+    // Playwright's own note that the config keeps the site's service worker out of the tests.
+    if (message.text() === PLAYWRIGHT_BLOCKED_WORKER) return;
     if (message.type() === 'error' || message.type() === 'warning') {
       problems.push(`console.${message.type()}: ${message.text()}`);
     }

@@ -17,6 +17,9 @@ test('every page carries the strict policy before any script', async ({ request 
     expect(policy, page).toContain("script-src 'self'");
     expect(policy, page).toContain("object-src 'none'");
     expect(policy, page).not.toMatch(/unsafe-eval|script-src[^;]*unsafe-inline|\*/);
+    // Only the exercise's editor makes <style> elements at run time.
+    if (!page.includes('exercise'))
+      expect(policy, page).not.toMatch(/style-src [^;]*unsafe-inline/);
     expect(html.indexOf('Content-Security-Policy'), page).toBeLessThan(html.indexOf('<script'));
   }
 });

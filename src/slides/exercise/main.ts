@@ -633,7 +633,10 @@ function createExerciseDemo(context: DemoContext) {
         h(
           'tbody',
           {},
-          row({ pt: 'u_rotation (x, y, z; w escalar)', en: 'u_rotation (x, y, z; scalar w)' }, vec(w.q)),
+          row(
+            { pt: 'u_rotation (x, y, z; w escalar)', en: 'u_rotation (x, y, z; scalar w)' },
+            vec(w.q),
+          ),
           row({ pt: 'a_position', en: 'a_position' }, vec(w.v)),
           row({ pt: 'esperado (xyz, w = 1)', en: 'expected (xyz, w = 1)' }, vec(w.expected)),
           row({ pt: 'gl_Position obtido', en: 'gl_Position got' }, vec(w.got)),

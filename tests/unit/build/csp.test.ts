@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { CONTENT_SECURITY_POLICY, contentSecurityPolicy } from '../../../build/csp';
+import { CONTENT_SECURITY_POLICY, contentSecurityPolicy, policyFor } from '../../../build/csp';
 
 type Handler = (html: string, context: { path: string }) => string;
 
@@ -33,5 +33,11 @@ describe('the Content-Security-Policy of the built pages', () => {
     expect(handler()('<head><script></script>', { path: '/x.html' })).toMatch(
       /^<head>\n {4}<meta http-equiv/,
     );
+  });
+
+  it('allows inline style elements on the exercise page only, and never inline scripts', () => {
+    expect(policyFor('/slides/exercise/index.html')).toContain("style-src 'self' 'unsafe-inline'");
+    expect(policyFor('/slides/exercise/index.html')).toContain("script-src 'self';");
+    expect(policyFor('/slides/arcball/index.html')).toBe(CONTENT_SECURITY_POLICY);
   });
 });
