@@ -3,9 +3,10 @@
  * the readouts follow with the right numbers; typed polar input works and bad input is refused at
  * its field; the vertex shader turns the F by the complex number it is given.
  */
-import { expect, test, type Locator, type Page } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { complexAbs, complexArg, complexMultiply } from '../../src/math';
 import { watchConsole } from './console';
+import { colourAt } from './pixels';
 
 type Complex = readonly [number, number];
 const deg = (d: number) => (d * Math.PI) / 180;
@@ -45,26 +46,6 @@ async function mouseDrag(page: Page, from: Complex, to: Complex): Promise<void> 
 
 /** The readouts' text, one line per formula. */
 const readouts = (page: Page) => page.locator('.cx-readouts');
-
-/** The colour at a CSS-pixel point of an element, read from a screenshot of it. */
-async function colourAt(page: Page, target: Locator, x: number, y: number): Promise<number[]> {
-  const png = await target.screenshot();
-  return page.evaluate(
-    async ([base64, px, py]) => {
-      const blob = await (await fetch(`data:image/png;base64,${base64}`)).blob();
-      const bitmap = await createImageBitmap(blob);
-      const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
-      const context = canvas.getContext('2d');
-      if (!context) return [];
-      context.drawImage(bitmap, 0, 0);
-      return Array.from(context.getImageData(Math.round(px), Math.round(py), 1, 1).data).slice(
-        0,
-        3,
-      );
-    },
-    [png.toString('base64'), x, y] as const,
-  );
-}
 
 test.describe('complex-numbers', () => {
   test('dragging z with the mouse moves it, and the sum and product follow the formulas', async ({
@@ -258,7 +239,14 @@ test.describe('complex-rotation', () => {
 
   async function colourOfPoint(page: Page, z: Complex): Promise<number[]> {
     // Labels and handles are page elements over the canvas: hide them to see the GL output alone.
-    await page.addStyleTag({ content: '.plane-labels, .plane-handles { visibility: hidden; }' });
+    // Through the style objects: the site's policy refuses a <style> element added at run time.
+    await page.evaluate(() => {
+      for (const element of document.querySelectorAll<HTMLElement>(
+        '.plane-labels, .plane-handles',
+      )) {
+        element.style.visibility = 'hidden';
+      }
+    });
     const canvas = page.locator('.plane-canvas');
     const box = await canvas.boundingBox();
     const p = await pagePoint(page, z);

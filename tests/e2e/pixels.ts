@@ -1,25 +1,45 @@
 import type { Locator, Page } from '@playwright/test';
 
 /**
- * How many distinct colours an element shows on screen: its screenshot is decoded in the page and
- * counted (coarsely, 4 bits a channel). A blank canvas gives 1 or 2; a drawn scene, many.
+ * Reads a screenshot of an element in the page: the number of distinct colours it shows
+ * (coarsely, 4 bits a channel), or the colour at one CSS-pixel point. The PNG is decoded from its
+ * bytes, not fetched as a data: URL, which the site's policy (connect-src) forbids.
  */
-export async function distinctColours(page: Page, target: Locator): Promise<number> {
+async function readScreenshot(
+  page: Page,
+  target: Locator,
+  at?: [number, number],
+): Promise<number[]> {
   const png = await target.screenshot();
-  return page.evaluate(async (base64) => {
-    // Decoded from the bytes, not fetched as a data: URL, which the site's policy (connect-src) forbids.
-    const bytes = Uint8Array.from(atob(base64), (char) => char.charCodeAt(0));
-    const blob = new Blob([bytes], { type: 'image/png' });
-    const bitmap = await createImageBitmap(blob);
-    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
-    const context = canvas.getContext('2d');
-    if (!context) return 0;
-    context.drawImage(bitmap, 0, 0);
-    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
-    const colours = new Set<number>();
-    for (let i = 0; i < data.length; i += 4) {
-      colours.add(((data[i]! >> 4) << 8) | ((data[i + 1]! >> 4) << 4) | (data[i + 2]! >> 4));
-    }
-    return colours.size;
-  }, png.toString('base64'));
+  return page.evaluate(
+    async ([base64, point]) => {
+      const bytes = Uint8Array.from(atob(base64), (char) => char.charCodeAt(0));
+      const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+      const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+      const context = canvas.getContext('2d');
+      if (!context) return [];
+      context.drawImage(bitmap, 0, 0);
+      if (point) {
+        const [x, y] = point.map(Math.round) as [number, number];
+        return Array.from(context.getImageData(x, y, 1, 1).data).slice(0, 3);
+      }
+      const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
+      const colours = new Set<number>();
+      for (let i = 0; i < data.length; i += 4) {
+        colours.add(((data[i]! >> 4) << 8) | ((data[i + 1]! >> 4) << 4) | (data[i + 2]! >> 4));
+      }
+      return [colours.size];
+    },
+    [png.toString('base64'), at ?? null] as const,
+  );
+}
+
+/** How many distinct colours an element shows on screen: a blank canvas gives 1 or 2, a scene many. */
+export async function distinctColours(page: Page, target: Locator): Promise<number> {
+  return (await readScreenshot(page, target))[0] ?? 0;
+}
+
+/** The colour [r, g, b] at a CSS-pixel point of an element, read from a screenshot of it. */
+export function colourAt(page: Page, target: Locator, x: number, y: number): Promise<number[]> {
+  return readScreenshot(page, target, [x, y]);
 }
