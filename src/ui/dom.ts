@@ -41,3 +41,14 @@ export function uid(prefix: string): string {
   counter += 1;
   return `${prefix}-${counter}`;
 }
+
+/** One line of a readout: its label, then its value (`readout-line`, plus any extra classes). */
+export function readoutLine(label: string, value: string, className = ''): HTMLParagraphElement {
+  return h(
+    'p',
+    { className: `readout-line ${className}`.trim() },
+    h('span', { className: 'readout-label' }, label),
+    ' ',
+    value,
+  );
+}

@@ -14,7 +14,7 @@ import {
   tangentAlongAxis,
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
+import { h, readoutLine } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';
 import {
   GREAT_SPHERES,
@@ -222,24 +222,15 @@ mountSlide((context) => {
     render();
   }
 
-  const line = (label: string, value: string, className = '') =>
-    h(
-      'p',
-      { className: `readout-line ${className}` },
-      h('span', { className: 'readout-label' }, label),
-      ' ',
-      value,
-    );
-
   function render(): void {
     const s = values.s;
-    const distanceText = line(
+    const distanceText = readoutLine(
       t({ pt: 'Distância percorrida em S³ (4D):', en: 'Distance walked on S³ (4D):' }),
       `s = ${formatAngle(s)}`,
       's3-distance big-readout',
     );
     distanceText.dataset.value = String(s);
-    const turnText = line(
+    const turnText = readoutLine(
       t({ pt: 'Ângulo girado em 3D, em torno de u:', en: 'Angle turned in 3D, about u:' }),
       `2s = ${formatAngle(2 * s)}`,
       's3-turn big-readout',
@@ -247,8 +238,8 @@ mountSlide((context) => {
     walk.replaceChildren(
       distanceText,
       turnText,
-      line('u =', formatVector(u)),
-      line('exp(s u) =', formatQuaternion(turn, 3)),
+      readoutLine('u =', formatVector(u)),
+      readoutLine('exp(s u) =', formatQuaternion(turn, 3)),
     );
     const degrees = Math.round(((s * 180) / Math.PI) * 1000) / 1000;
     milestone.hidden = ![90, 180, 270, 360].includes(degrees);
@@ -276,13 +267,13 @@ mountSlide((context) => {
               : '';
     const phi = angle4D([0, 0, 0, 1], walked);
     pointLines.replaceChildren(
-      line('q =', formatQuaternion(q, 3)),
-      line('P(q) =', formatProjection(projectedQ)),
-      line('−q =', formatQuaternion(minusQ, 3)),
-      line('P(−q) =', formatProjection(projectedMinusQ)),
-      line('q(s) =', formatQuaternion(walked, 3)),
-      line('P(q(s)) =', formatProjection(projectedWalked)),
-      line(
+      readoutLine('q =', formatQuaternion(q, 3)),
+      readoutLine('P(q) =', formatProjection(projectedQ)),
+      readoutLine('−q =', formatQuaternion(minusQ, 3)),
+      readoutLine('P(−q) =', formatProjection(projectedMinusQ)),
+      readoutLine('q(s) =', formatQuaternion(walked, 3)),
+      readoutLine('P(q(s)) =', formatProjection(projectedWalked)),
+      readoutLine(
         t({ pt: 'Ângulo 4D de 1 até q(s):', en: '4D angle from 1 to q(s):' }),
         `${formatAngle(phi)}, |P| = tan(φ/2) = ${formatNumber(Math.tan(phi / 2), 3)}`,
       ),

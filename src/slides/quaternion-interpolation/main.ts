@@ -15,7 +15,7 @@ import {
   type InterpolationPath,
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
+import { h, readoutLine } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';
 import {
   GREAT_SPHERES,
@@ -205,15 +205,6 @@ mountSlide((context) => {
     render();
   }
 
-  const line = (label: string, value: string, className = '') =>
-    h(
-      'p',
-      { className: `readout-line ${className}` },
-      h('span', { className: 'readout-label' }, label),
-      ' ',
-      value,
-    );
-
   function render(): void {
     dotLine.textContent = `p · q = ${formatNumber(dot, 4)}${dot < 0 ? ' < 0' : ' ≥ 0'}`;
     dotLine.dataset.sign = dot < 0 ? 'negative' : 'positive';
@@ -231,7 +222,7 @@ mountSlide((context) => {
     );
     const arcLine = (name: string, omega: number) => {
       const short = 2 * omega <= Math.PI;
-      return line(
+      return readoutLine(
         t({ pt: `Arco de p até ${name}:`, en: `Arc from p to ${name}:` }),
         t(
           {
@@ -266,14 +257,14 @@ mountSlide((context) => {
     followed.dataset.end = followsMinusQ() ? 'minus-q' : 'q';
     followed.dataset.turn = String(turnAngle);
     progress.replaceChildren(
-      line('p =', formatQuaternion(p, 3)),
-      line('q =', formatQuaternion(q, 3)),
-      line(
+      readoutLine('p =', formatQuaternion(p, 3)),
+      readoutLine('q =', formatQuaternion(q, 3)),
+      readoutLine(
         `slerp(p, q, ${formatNumber(values.t, 3)}) =`,
         formatQuaternion(current, 3),
         's3-walker-line',
       ),
-      line(
+      readoutLine(
         t({ pt: 'Percorrido:', en: 'Travelled:' }),
         t(
           {

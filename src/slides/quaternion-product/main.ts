@@ -20,7 +20,7 @@ import {
   type UnitIndex,
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
+import { h, readoutLine } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
 import { heading, legend, paragraph } from '../../ui/localized';
 import { createModelStage } from '../../ui/model-stage';
@@ -263,29 +263,21 @@ mountSlide((context) => {
     const cross = vec3.cross(new Float64Array(3), pv, qv);
     const p0q = vec3.scale(new Float64Array(3), qv, p0);
     const q0p = vec3.scale(new Float64Array(3), pv, q0);
-    const line = (label: string, value: string) =>
-      h(
-        'p',
-        { className: 'readout-line' },
-        h('span', { className: 'readout-label' }, label),
-        ' ',
-        value,
-      );
     compact.replaceChildren(
-      line('p₀q₀ =', formatNumber(p0 * q0, 3)),
-      line('p · q =', formatNumber(dot, 3)),
-      line(
+      readoutLine('p₀q₀ =', formatNumber(p0 * q0, 3)),
+      readoutLine('p · q =', formatNumber(dot, 3)),
+      readoutLine(
         t({ pt: 'escalar: p₀q₀ − p · q =', en: 'scalar: p₀q₀ − p · q =' }),
         formatNumber(p0 * q0 - dot, 3),
       ),
-      line('p₀q =', formatVector(p0q)),
-      line('q₀p =', formatVector(q0p)),
-      line('p × q =', formatVector(cross)),
-      line(
+      readoutLine('p₀q =', formatVector(p0q)),
+      readoutLine('q₀p =', formatVector(q0p)),
+      readoutLine('p × q =', formatVector(cross)),
+      readoutLine(
         t({ pt: 'vetor: p₀q + q₀p + p × q =', en: 'vector: p₀q + q₀p + p × q =' }),
         formatVector([pq[0] as number, pq[1] as number, pq[2] as number]),
       ),
-      line(
+      readoutLine(
         t({ pt: 'e qp troca só o sinal de p × q:', en: 'and qp flips only the sign of p × q:' }),
         `⟨${formatNumber(p0 * q0 - dot, 3)}, ${formatVector([qp[0] as number, qp[1] as number, qp[2] as number])}⟩`,
       ),

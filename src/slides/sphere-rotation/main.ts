@@ -26,7 +26,7 @@ import {
   rotateVec3,
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
+import { h, readoutLine } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
@@ -360,22 +360,13 @@ mountSlide((context) => {
     stage?.requestRender();
   }
 
-  const line = (label: string, value: string) =>
-    h(
-      'p',
-      { className: 'readout-line' },
-      h('span', { className: 'readout-label' }, label),
-      ' ',
-      value,
-    );
-
   function render(): void {
     const sine = vec3.length(cross);
     points.replaceChildren(
-      line('P =', formatVector(p)),
-      line('P′ =', formatVector(pPrime)),
-      line('P × P′ =', `${formatVector(cross)}, |P × P′| = ${formatNumber(sine, 3)}`),
-      line('P · P′ =', formatNumber(vec3.dot(p, pPrime), 3)),
+      readoutLine('P =', formatVector(p)),
+      readoutLine('P′ =', formatVector(pPrime)),
+      readoutLine('P × P′ =', `${formatVector(cross)}, |P × P′| = ${formatNumber(sine, 3)}`),
+      readoutLine('P · P′ =', formatNumber(vec3.dot(p, pPrime), 3)),
     );
     angleLine.textContent = `θ = atan2(|P × P′|, P · P′) = ${formatAngle(theta)}`;
     axisLine.textContent =

@@ -34,7 +34,7 @@ import {
   sameRotation,
 } from '../../math';
 import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
+import { h, readoutLine } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
@@ -510,14 +510,6 @@ mountSlide((context) => {
   const columns = h('p', { className: 'readout-caption' });
   const walkLines = h('div', { className: 'readout-lines walk-lines' });
 
-  const line = (label: string, value: string, className = '') =>
-    h(
-      'p',
-      { className: `readout-line ${className}`.trim() },
-      h('span', { className: 'readout-label' }, label),
-      ' ',
-      value,
-    );
   /** An angle with its sign, + included (but not on one that shows as zero). */
   const signed = (radians: number) => {
     const text = formatAngle(radians);
@@ -542,7 +534,7 @@ mountSlide((context) => {
     ) => {
       const name = ['x′', 'y′', 'z′'][index] as string;
       const sign = moveAxis(kinds[0]).sign > 0 ? '±' : '∓';
-      const element = line(
+      const element = readoutLine(
         `${t(what)}:`,
         t(
           {
@@ -596,11 +588,11 @@ mountSlide((context) => {
     const horizontal = Math.hypot(position[0] as number, position[1] as number);
     const latitude = Math.atan2(position[2] as number, horizontal);
     walkLines.replaceChildren(
-      line(
+      readoutLine(
         t({ pt: 'Caminhado:', en: 'Walked:' }),
         t({ pt: '{angle} de arco', en: '{angle} of arc' }, { angle: formatAngle(values.walked) }),
       ),
-      line(
+      readoutLine(
         t({ pt: 'Distância até o início:', en: 'Distance to the start:' }),
         t(
           { pt: '{angle} (pelo grande círculo)', en: '{angle} (along the great circle)' },
@@ -608,8 +600,8 @@ mountSlide((context) => {
         ),
         'distance-back',
       ),
-      line(t({ pt: 'Giros feitos Σ:', en: 'Turns made Σ:' }), signed(values.turned)),
-      line(
+      readoutLine(t({ pt: 'Giros feitos Σ:', en: 'Turns made Σ:' }), signed(values.turned)),
+      readoutLine(
         t({ pt: 'Direção em relação ao início ψ:', en: 'Heading relative to the start ψ:' }),
         psi === null
           ? t({
@@ -619,7 +611,7 @@ mountSlide((context) => {
           : signed(psi),
         'heading-line',
       ),
-      line(
+      readoutLine(
         t({
           pt: 'ψ − Σ, o giro que a esfera acrescentou:',
           en: 'ψ − Σ, the turn the sphere added:',
@@ -635,7 +627,7 @@ mountSlide((context) => {
             ),
         'holonomy-line',
       ),
-      line(
+      readoutLine(
         t({ pt: 'Comparado ao início:', en: 'Compared with the start:' }),
         !rotationBack
           ? t({ pt: 'outra pose', en: 'another pose' })
@@ -647,7 +639,7 @@ mountSlide((context) => {
               }),
         'compared-line',
       ),
-      line(
+      readoutLine(
         t({ pt: 'No globo (não para o caminhante):', en: 'On the globe (not for the walker):' }),
         t(
           { pt: 'latitude {lat} e longitude {lon}', en: 'latitude {lat}, longitude {lon}' },
