@@ -105,7 +105,7 @@ const MISTAKE_TEXT: Record<NonNullable<Grade['mistake']>, Bilingual> = {
   },
   unknown: {
     pt: 'As saídas não batem com a rotação nem com nenhum dos erros típicos que o avaliador conhece. Compare o pior caso abaixo com a conta feita à mão.',
-    en: 'The outputs match neither the rotation nor any typical mistake the grader knows. Compare the worst case below with the sum done by hand.',
+    en: 'The outputs match neither the rotation nor any typical mistake the grader knows. Compare the worst case below with the calculation done by hand.',
   },
 };
 
@@ -705,8 +705,8 @@ function createExerciseDemo(context: DemoContext) {
           'p',
           {},
           t({
-            pt: 'A forma barata: com u = q.xyz e w = q.w, t = 2 (u × v) e v′ = v + w t + u × t. São dois produtos vetoriais (12 multiplicações), em vez dos dois produtos de Hamilton do sanduíche (32). Ela vale só para |q| = 1, por isso o normalize na primeira linha.',
-            en: 'The cheap form: with u = q.xyz and w = q.w, t = 2 (u × v) and v′ = v + w t + u × t. That is two cross products (12 multiplications) instead of the sandwich’s two Hamilton products (32). It holds only for |q| = 1, hence the normalize on the first line.',
+            pt: 'A forma barata: com u = q.xyz e w = q.w, t = 2 (u × v) e v′ = v + w t + u × t. São dois produtos vetoriais: 18 multiplicações ao todo, contra 24 a 32 dos dois produtos de Hamilton do sanduíche (24 quando se aproveitam os zeros de p = ⟨0, v⟩). Ela vale só para |q| = 1, por isso o normalize na primeira linha.',
+            en: 'The cheap form: with u = q.xyz and w = q.w, t = 2 (u × v) and v′ = v + w t + u × t. That is two cross products: 18 multiplications in all, against 24 to 32 for the sandwich’s two Hamilton products (24 when the zeros of p = ⟨0, v⟩ are used). It holds only for |q| = 1, hence the normalize on the first line.',
           }),
         ),
         h(
