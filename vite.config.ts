@@ -4,6 +4,7 @@ import { contentSecurityPolicy } from './build/csp.ts';
 import { precacheServiceWorker } from './build/precache.ts';
 import { slidePages } from './build/slide-pages.ts';
 import { slideText } from './build/slide-text.ts';
+import { slides } from './src/slides/manifest.ts';
 
 const root = import.meta.dirname;
 
@@ -119,6 +120,22 @@ export default defineConfig(({ mode }) => ({
       output: {
         entryFileNames: (chunk) =>
           chunk.name === 'rotation-demo' ? 'rotation-demo.js' : 'assets/[name]-[hash].js',
+        // One `core` chunk holds every module that three slide pages in four use (shell, URL state,
+        // stage, renderer, common widgets): gzip packs one 33 KB file about 3 KB tighter than the
+        // eight small chunks Rolldown would make, and the title page loads it too, so the first
+        // slide then finds it cached. The rest is split by Rolldown as it sees fit. The keys
+        // `<rotation-demo>` reads sit apart, so the element does not load the core.
+        codeSplitting: {
+          groups: [
+            { name: 'reserved-keys', test: /src\/ui\/reserved-keys\.ts$/, priority: 3 },
+            {
+              name: 'core',
+              test: /\.[jt]s$/,
+              minShareCount: Math.ceil(0.75 * slides.length),
+              priority: 1,
+            },
+          ],
+        },
       },
     },
   },

@@ -18,15 +18,11 @@ import {
   arcballPoint,
   constrainToAxis,
   constraintAxes,
-  hamilton,
-  conjugate,
   nearestConstraintAxis,
-  normalizeQuat,
-  quatFromAxisIndex,
-  quatFromMat3,
-  type AxisIndex,
   type ConstraintFrame,
-} from '../math';
+} from '../math/arcball';
+import { hamilton, conjugate, normalizeQuat, quatFromMat3 } from '../math/quat';
+import { quatFromAxisIndex, type AxisIndex } from '../math/euler';
 
 /** Which axes constrain a drag: none, or one of Shoemake's frames. */
 export type ArcballConstraint = 'none' | ConstraintFrame;

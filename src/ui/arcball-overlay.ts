@@ -5,7 +5,8 @@
  * axes in the corner. It draws what it is given and owns no state; it ignores the pointer.
  */
 import type { ReadonlyVec3 } from 'gl-matrix';
-import { arcPoint, constraintArcPoint, type AxisIndex } from '../math';
+import { arcPoint, constraintArcPoint } from '../math/arcball';
+import { type AxisIndex } from '../math/euler';
 import type { ArcballView, Ball } from './arcball-control';
 
 const SVG = 'http://www.w3.org/2000/svg';

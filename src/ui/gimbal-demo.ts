@@ -7,17 +7,15 @@
  * are drawn; every readout is a function of it.
  */
 import type { quat } from 'gl-matrix';
+import { AXIS_ORDERS, isProperEuler, wrapAngle } from '../math/euler';
 import {
-  AXIS_ORDERS,
   gimbalFrames,
-  isProperEuler,
   lockAngle,
   lockSign,
   nearestLockBeta,
-  wrapAngle,
   type AxisOrder,
   type RingIndex,
-} from '../math';
+} from '../math/gimbal';
 import { h } from './dom';
 import { formatAngle, radiansToUnits } from './format';
 import { heading, legend } from './localized';

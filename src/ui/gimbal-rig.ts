@@ -29,19 +29,16 @@ import { MeshRenderer } from '../gl/renderer';
 import {
   circleAbout,
   gimbalFrames,
-  greatCircleRotation,
-  hamilton,
   lockAngle,
   nearestLockBeta,
-  quatFromMat3,
   ringAxis,
   ringHeldAxis,
-  rotateVec3,
-  sequenceAxes,
-  wrapAngle,
   type AxisOrder,
   type RingIndex,
-} from '../math';
+} from '../math/gimbal';
+import { greatCircleRotation } from '../math/sphere';
+import { hamilton, quatFromMat3, rotateVec3 } from '../math/quat';
+import { sequenceAxes, wrapAngle } from '../math/euler';
 import { onPreferencesChange } from './preferences';
 import { createRay, pickRing, pointerRay, projectPoint, RingDrag, type View } from './ring-drag';
 import { createStage, type Stage, type StageLabel } from './stage';

@@ -26,13 +26,12 @@ import {
   type Vec3,
 } from '../gl/geometry';
 import { lookAtPerspective, MeshRenderer } from '../gl/renderer';
+import { clipToBall, projectGreatArc } from '../math/hypersphere';
 import {
-  clipToBall,
   greatCircleRotation,
-  projectGreatArc,
   STEREOGRAPHIC_INFINITY,
   stereographicProjection,
-} from '../math';
+} from '../math/sphere';
 import { h } from './dom';
 import { legend } from './localized';
 import { formatNumber, formatScientific, formatTuple } from './format';

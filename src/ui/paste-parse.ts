@@ -9,7 +9,7 @@
  * commas are not supported (`0,5` is the two numbers 0 and 5); text that looks like it uses them is
  * refused with a message saying so.
  */
-import { determinant, orthogonalityError } from '../math';
+import { determinant, orthogonalityError } from '../math/matrix';
 import type { Bilingual } from './bilingual';
 
 export type { Bilingual };

@@ -17,7 +17,7 @@
  */
 import type { mat4, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
 import { mat4 as m4 } from 'gl-matrix';
-import { quatFromAxisAngle, rotateVec3 } from '../math';
+import { quatFromAxisAngle, rotateVec3 } from '../math/quat';
 
 export interface Ray {
   readonly origin: vec3;

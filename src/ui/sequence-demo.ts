@@ -4,7 +4,7 @@
  * of presets.
  */
 import type { vec3 } from 'gl-matrix';
-import { turningAxis, type AxisFrame } from '../math';
+import { turningAxis, type AxisFrame } from '../math/sequence';
 import { h } from './dom';
 import type { ModelKind, ModelStage, TurnCue } from './turn-stage';
 import { onPreferencesChange } from './preferences';

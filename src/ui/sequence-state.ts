@@ -3,7 +3,8 @@
  * an axis letter and an angle in degrees, comma-separated: `?A=x180,y180` is Rx(180°) first, then
  * Ry(180°). `I` (or nothing) is the empty sequence, the identity. Pure: no DOM.
  */
-import type { AxisIndex, ElementaryRotation } from '../math';
+import type { AxisIndex } from '../math/euler';
+import type { ElementaryRotation } from '../math/sequence';
 import type { Bilingual } from './bilingual';
 import type { Field } from './url-state';
 

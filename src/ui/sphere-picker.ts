@@ -12,7 +12,7 @@ import {
   intersectRaySphere,
   longitudeLatitudeFromPoint,
   pointFromLongitudeLatitude,
-} from '../math';
+} from '../math/sphere';
 import { h } from './dom';
 import { legend } from './localized';
 import type { Stage } from './stage';

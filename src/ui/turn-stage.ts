@@ -16,7 +16,9 @@ import {
   createTorus,
 } from '../gl/geometry';
 import { MeshRenderer } from '../gl/renderer';
-import { greatCircleRotation, rotateVec3, type AxisIndex } from '../math';
+import { greatCircleRotation } from '../math/sphere';
+import { rotateVec3 } from '../math/quat';
+import { type AxisIndex } from '../math/euler';
 import type { Bilingual } from './bilingual';
 import { h } from './dom';
 import { onPreferencesChange } from './preferences';

@@ -19,14 +19,13 @@
  * - Numbers: plain decimal or exponent notation (`1.5`, `-2`, `.5`, `1e-3`); not `NaN`, `Infinity`,
  *   hex or decimal commas. Out-of-range values are clamped, with a 'clamped' notice.
  */
-import { normalizeQuat } from '../math';
+import { normalizeQuat } from '../math/quat';
 import type { Bilingual } from './bilingual';
+import { RESERVED_KEYS, type ReservedKey } from './reserved-keys';
 
 export type { Bilingual };
 
-/** Keys every page understands; a demo's schema never claims them and `parse` ignores them. */
-export const RESERVED_KEYS = ['lang', 'embed', 'units'] as const;
-export type ReservedKey = (typeof RESERVED_KEYS)[number];
+export { RESERVED_KEYS, type ReservedKey } from './reserved-keys';
 
 export type NoticeKind = 'unknown' | 'invalid' | 'clamped' | 'normalized';
 

@@ -19,16 +19,14 @@ import {
   type ObjProblem,
 } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
+import { axisAngleFromQuat, conjugate, rotateVec3 } from '../../math/quat';
 import {
-  axisAngleFromQuat,
-  conjugate,
   EULER_SEQUENCES,
   eulerFromQuat,
   gimbalLockDistance,
   isProperEuler,
   quatFromEuler,
-  rotateVec3,
-} from '../../math';
+} from '../../math/euler';
 import {
   ArcballControl,
   FINE_KEY_STEP,

@@ -5,7 +5,8 @@
  * and Ry(90°) as the results, erratum 2) and ‖A − B‖; the reader picks other axes and angles.
  */
 import 'katex/dist/katex.min.css';
-import { quatFromSequence, type AxisIndex } from '../../math';
+import { quatFromSequence } from '../../math/sequence';
+import { type AxisIndex } from '../../math/euler';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { heading, legend, paragraph } from '../../ui/localized';

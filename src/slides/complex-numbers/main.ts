@@ -4,7 +4,7 @@
  * types z and w; the readouts already hint at the next slides: |zw| = |z||w| and the angles add.
  */
 import 'katex/dist/katex.min.css';
-import { complexAbs, complexAdd, complexArg, complexMultiply } from '../../math';
+import { complexAbs, complexAdd, complexArg, complexMultiply } from '../../math/complex';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';

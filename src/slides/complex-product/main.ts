@@ -5,7 +5,7 @@
  * turned by θ.
  */
 import 'katex/dist/katex.min.css';
-import { complexAbs, complexArg, complexMultiply } from '../../math';
+import { complexAbs, complexArg, complexMultiply } from '../../math/complex';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';

@@ -15,8 +15,8 @@ import {
   complexFromPolar,
   complexMultiply,
   complexPower,
-  wrapAngle,
-} from '../../math';
+} from '../../math/complex';
+import { wrapAngle } from '../../math/euler';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';

@@ -4,7 +4,8 @@
  * their matrices, quaternions and ‖A − B‖ say whether they reach the same orientation.
  */
 import 'katex/dist/katex.min.css';
-import { quatFromSequence, type AxisFrame, type AxisIndex } from '../../math';
+import { quatFromSequence, type AxisFrame } from '../../math/sequence';
+import { type AxisIndex } from '../../math/euler';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { heading, legend } from '../../ui/localized';

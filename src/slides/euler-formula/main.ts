@@ -4,7 +4,8 @@
  * of any complex number. The reader turns φ (slider, drag on the circle, play) and drags z.
  */
 import 'katex/dist/katex.min.css';
-import { complexAbs, complexArg, complexFromPolar, wrapAngle } from '../../math';
+import { complexAbs, complexArg, complexFromPolar } from '../../math/complex';
+import { wrapAngle } from '../../math/euler';
 import { snapComplex } from '../../ui/complex-text';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';

@@ -23,7 +23,8 @@ import {
   type Vec3,
 } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import { quatFromEuler, randomUnitQuat, eulerFromQuat, seededRandom } from '../../math';
+import { quatFromEuler, eulerFromQuat } from '../../math/euler';
+import { randomUnitQuat, seededRandom } from '../../math/random';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';
@@ -607,11 +608,11 @@ mountSlide((context) => {
                 great:
                   Math.abs(height) < 1e-6
                     ? t({
-                        pt: ': um círculo máximo da esfera',
+                        pt: ': um grande círculo da esfera',
                         en: ': a great circle of the sphere',
                       })
                     : t({
-                        pt: ' (um círculo máximo só se esse ângulo fosse 90°)',
+                        pt: ' (um grande círculo só se esse ângulo fosse 90°)',
                         en: ' (a great circle only if that angle were 90°)',
                       }),
               },

@@ -12,19 +12,10 @@
  *   spends its turning rolling about the nose), so this length is not always shortest for slerp.
  */
 import type { quat, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
-import {
-  axisAngleFromQuat,
-  conjugate,
-  dot4,
-  eulerFromQuat,
-  hamilton,
-  quatFromEuler,
-  rotateVec3,
-  rotationAngleBetween,
-  slerp,
-  wrapAngle,
-  type EulerSequence,
-} from '../../math';
+import { axisAngleFromQuat, conjugate, dot4, hamilton, rotateVec3 } from '../../math/quat';
+import { eulerFromQuat, quatFromEuler, wrapAngle, type EulerSequence } from '../../math/euler';
+import { rotationAngleBetween } from '../../math/sphere';
+import { slerp } from '../../math/interpolate';
 
 /**
  * How the angles are interpolated: 'short' wraps each difference into [−π, π] first, so an angle

@@ -11,18 +11,20 @@ import { createAirplane, createAxes, createAxisLines } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
 import {
   EULER_SEQUENCES,
-  eulerFactors,
-  evaluatePolynomial,
-  formatPolynomial,
   isIntrinsic,
   mat3FromEuler,
   quatFromEuler,
+  type EulerSequence,
+} from '../../math/euler';
+import {
+  eulerFactors,
+  evaluatePolynomial,
+  formatPolynomial,
   symbolicElementary,
   symbolicEuler,
   symbolicTranspose,
-  type EulerSequence,
   type SymbolicMatrix,
-} from '../../math';
+} from '../../math/symbolic';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';

@@ -11,18 +11,16 @@ import { MeshRenderer } from '../../gl/renderer';
 import {
   AXIS_ORDERS,
   EULER_SEQUENCES,
-  rotationAngleBetween,
-  greatCircleRotation,
   isIntrinsic,
   isProperEuler,
-  mat3FromQuat,
   oppositeReading,
   quatFromEulerPartial,
-  rotateVec3,
   sequenceAxes,
   type AxisIndex,
   type EulerSequence,
-} from '../../math';
+} from '../../math/euler';
+import { rotationAngleBetween, greatCircleRotation } from '../../math/sphere';
+import { mat3FromQuat, rotateVec3 } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';

@@ -9,7 +9,8 @@
  * conjugate, need |q| = 1 and otherwise stretch or shear the model.
  */
 import type { ReadonlyQuat, ReadonlyVec3 } from 'gl-matrix';
-import { normalizeQuat, randomUnitQuat, rotateVec3, seededRandom } from '../../math';
+import { normalizeQuat, rotateVec3 } from '../../math/quat';
+import { randomUnitQuat, seededRandom } from '../../math/random';
 
 /** [x, y, z, w], the scalar in w, as the shader's u_rotation. */
 export type Quat4 = [number, number, number, number];

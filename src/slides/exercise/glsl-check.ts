@@ -6,8 +6,9 @@
  */
 import type { Bilingual } from '../../ui/bilingual';
 
-/** The largest source accepted, in bytes of UTF-8. */
-export const MAX_SOURCE_BYTES = 20 * 1024;
+import { MAX_SOURCE_BYTES } from './limits';
+
+export { MAX_SOURCE_BYTES };
 /** The most times one for loop may run. */
 export const MAX_LOOP_ITERATIONS = 1024;
 /** The most iterations all loops may have together, multiplied (a bound for any nesting). */

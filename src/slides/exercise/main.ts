@@ -11,7 +11,7 @@ import { mat4 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createAxisLines, createCube } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math';
+import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
@@ -27,20 +27,16 @@ import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
 import { NumberSlider } from '../../ui/widgets/number-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
-import {
-  diagnose,
-  expectedRotation,
-  gradeCases,
-  positionError,
-  TOLERANCE,
-  type Grade,
-} from './diagnosis';
+import type { GradeCase, Grade } from './diagnosis';
 import type { GlslEditor } from './editor';
-import { checkSource } from './glsl-check';
 import type { EditorProblem } from './grader';
-import { decodeSource, encodeSource, MAX_LINK_CHARS } from './share';
+import { MAX_LINK_CHARS } from './limits';
 import { sandwichSource, solution100Source, solutionSource, starterSource } from './sources';
-import { StudentView } from './student-view';
+import type { StudentView } from './student-view';
+import type * as WorkbenchModule from './workbench';
+
+/** The editor, the student's view and the grader: one chunk loaded after the reference view. */
+type Workbench = typeof WorkbenchModule;
 
 const deg = (d: number) => (d * Math.PI) / 180;
 const STORAGE_KEY = 'lesson.exercise.source';
@@ -188,7 +184,7 @@ function createExerciseDemo(context: DemoContext) {
         renderer.begin(viewProjection);
         renderer.draw(meshes[values.model], unitRotation, [0, 0, 0], SCALE[values.model]);
         mat4.copy(studentViewProjection, viewProjection);
-        student.requestRender();
+        student?.requestRender();
       },
       teardown() {
         renderer?.dispose();
@@ -201,50 +197,55 @@ function createExerciseDemo(context: DemoContext) {
   stage?.setLabels(axisLabels(1.6));
 
   const studentViewProjection = mat4.create();
-  const student = new StudentView(
-    () => ({
-      viewProjection: studentViewProjection,
-      model: values.model,
-      rotation,
-      scale: SCALE,
-    }),
-    {
-      onLost(blamed) {
-        lostMessage = blamed
-          ? {
-              pt: 'O contexto WebGL do seu shader foi perdido logo depois de ele entrar (um shader que demora demais faz o navegador reiniciar a GPU). Ele foi deixado de lado até você editar; a vista volta com o shader anterior.',
-              en: 'Your shader’s WebGL context was lost right after it went in (a shader that takes too long makes the browser reset the GPU). It was set aside until you edit; the view comes back with the previous shader.',
-            }
-          : {
-              pt: 'O contexto WebGL do seu shader foi perdido; a vista está sendo refeita.',
-              en: 'Your shader’s WebGL context was lost; the view is being rebuilt.',
-            };
-        renderStudentState();
-        context.announce(t(lostMessage));
+  let student: StudentView | null = null;
+  // The student's view keeps its place while its code loads.
+  const studentSlot = h('div', { className: 'stage-frame student-frame' });
+  const createStudent = (kit: Workbench) =>
+    new kit.StudentView(
+      () => ({
+        viewProjection: studentViewProjection,
+        model: values.model,
+        rotation,
+        scale: SCALE,
+      }),
+      {
+        onLost(blamed) {
+          lostMessage = blamed
+            ? {
+                pt: 'O contexto WebGL do seu shader foi perdido logo depois de ele entrar (um shader que demora demais faz o navegador reiniciar a GPU). Ele foi deixado de lado até você editar; a vista volta com o shader anterior.',
+                en: 'Your shader’s WebGL context was lost right after it went in (a shader that takes too long makes the browser reset the GPU). It was set aside until you edit; the view comes back with the previous shader.',
+              }
+            : {
+                pt: 'O contexto WebGL do seu shader foi perdido; a vista está sendo refeita.',
+                en: 'Your shader’s WebGL context was lost; the view is being rebuilt.',
+              };
+          renderStudentState();
+          context.announce(t(lostMessage));
+        },
+        onRecovered(source) {
+          lostMessage = {
+            pt: 'A vista do seu shader voltou depois da perda do contexto WebGL.',
+            en: 'Your shader’s view is back after the WebGL context was lost.',
+          };
+          if (!student) return;
+          studentHost.querySelector('.student-frame')?.replaceChildren(student.canvas);
+          labelStudentCanvas();
+          if (source === null) lastGood = null;
+          renderStudentState();
+          student?.requestRender();
+          // The blamed source is still in the editor: show why it is not drawn.
+          check();
+        },
       },
-      onRecovered(source) {
-        lostMessage = {
-          pt: 'A vista do seu shader voltou depois da perda do contexto WebGL.',
-          en: 'Your shader’s view is back after the WebGL context was lost.',
-        };
-        studentHost.querySelector('.student-frame')?.replaceChildren(student.canvas);
-        labelStudentCanvas();
-        if (source === null) lastGood = null;
-        renderStudentState();
-        student.requestRender();
-        // The blamed source is still in the editor: show why it is not drawn.
-        check();
-      },
-    },
-  );
-  studentHost.append(studentCaption, student.element, studentState);
+    );
+  studentHost.append(studentCaption, studentSlot, studentState);
   if (stage) stage.onCameraChange = () => stage.requestRender();
   let lostMessage: Bilingual | null = null;
   /** The source drawing in the student's view, or null. */
   let lastGood: string | null = null;
 
   const labelStudentCanvas = () =>
-    student.canvas.setAttribute(
+    student?.canvas.setAttribute(
       'aria-label',
       t({
         pt: 'O seu shader: o mesmo modelo, girado pelo vertex shader do editor.',
@@ -268,7 +269,7 @@ function createExerciseDemo(context: DemoContext) {
     url.save();
     renderReadouts();
     stage?.requestRender();
-    student.requestRender();
+    student?.requestRender();
     context.announce(quaternionReadout.summary());
   };
   const angleSlider = new AngleSlider({
@@ -315,7 +316,7 @@ function createExerciseDemo(context: DemoContext) {
       values.model = value;
       url.save();
       stage?.requestRender();
-      student.requestRender();
+      student?.requestRender();
     },
   );
   context.controls.append(
@@ -460,7 +461,8 @@ function createExerciseDemo(context: DemoContext) {
   let grade: Grade | null = null;
   let gradeOutputs: number[][] = [];
   let gradeNote: Bilingual | null = null;
-  const cases = gradeCases();
+  let kit: Workbench | null = null;
+  let cases: readonly GradeCase[] = [];
 
   function setSource(next: string): void {
     source = next;
@@ -472,7 +474,8 @@ function createExerciseDemo(context: DemoContext) {
 
   async function updateLink(next: string): Promise<void> {
     const turn = ++encodeTurn;
-    const encoded = isStarter(next) ? '' : await encodeSource(next);
+    if (!kit) return;
+    const encoded = isStarter(next) ? '' : await kit.encodeSource(next);
     if (turn !== encodeTurn) return;
     values.src = encoded.length <= MAX_LINK_CHARS ? encoded : '';
     url.save();
@@ -481,8 +484,9 @@ function createExerciseDemo(context: DemoContext) {
   /** Checks, compiles and grades the source now in the editor. */
   function check(): void {
     window.clearTimeout(timer);
+    if (!kit || !student) return;
     const text = source;
-    const checked = checkSource(text);
+    const checked = kit.checkSource(text);
     grade = null;
     gradeNote = null;
     if (checked.problems.length > 0) {
@@ -531,7 +535,7 @@ function createExerciseDemo(context: DemoContext) {
           en: `Compiled (${version}) and on screen.`,
         };
         const outputs = student.grade(cases);
-        grade = outputs ? diagnose(cases, outputs) : null;
+        grade = outputs ? kit.diagnose(cases, outputs) : null;
         gradeOutputs = outputs ?? [];
       }
     }
@@ -661,7 +665,8 @@ function createExerciseDemo(context: DemoContext) {
         'ul',
         { className: 'exercise-poses' },
         ...poses.map(({ c, got }) => {
-          const right = positionError(got, expectedRotation(c.q, c.v)) <= TOLERANCE;
+          const right =
+            kit !== null && kit.positionError(got, kit.expectedRotation(c.q, c.v)) <= kit.TOLERANCE;
           return h(
             'li',
             { className: right ? 'good' : 'bad' },
@@ -753,8 +758,16 @@ function createExerciseDemo(context: DemoContext) {
   // ——— Start: the link's shader, or the saved one, or the starter ———
   const linked = values.src;
   const start = async () => {
+    const loaded = await import('./workbench');
+    if (disposed) return;
+    kit = loaded;
+    cases = kit.gradeCases();
+    student = createStudent(kit);
+    studentSlot.replaceWith(student.element);
+    labelStudentCanvas();
+    student.requestRender();
     if (linked !== '') {
-      const decoded = await decodeSource(linked);
+      const decoded = await kit.decodeSource(linked);
       if (decoded.ok) {
         const saved = readStorage(STORAGE_KEY);
         if (saved !== null && saved !== decoded.source) {
@@ -771,9 +784,8 @@ function createExerciseDemo(context: DemoContext) {
       }
     }
     check();
-    const { createGlslEditor } = await import('./editor');
     if (disposed) return;
-    editor = createGlslEditor(editorHost, {
+    editor = kit.createGlslEditor(editorHost, {
       doc: source,
       label: t({ pt: 'Código do vertex shader (GLSL)', en: 'Vertex shader source (GLSL)' }),
       onChange: setSource,
@@ -787,6 +799,7 @@ function createExerciseDemo(context: DemoContext) {
     renderWork();
   };
   let disposed = false;
+  renderWork();
   void start();
   listen(renderWork);
 
@@ -795,7 +808,7 @@ function createExerciseDemo(context: DemoContext) {
       disposed = true;
       window.clearTimeout(timer);
       editor?.destroy();
-      student.dispose();
+      student?.dispose();
       stage?.dispose();
       for (const widget of [angleSlider, axisSliders, lengthSlider, models, quaternionReadout])
         widget.dispose();

@@ -3,10 +3,9 @@
  * short and survives being pasted anywhere. Decoding refuses anything that is not base64url, does
  * not inflate, inflates past the size limit (a "zip bomb" stops early) or is not UTF-8 text.
  */
-import { MAX_SOURCE_BYTES } from './glsl-check';
+import { MAX_LINK_CHARS, MAX_SOURCE_BYTES } from './limits';
 
-/** The longest link parameter read: a full-size source never compresses worse than this. */
-export const MAX_LINK_CHARS = Math.ceil((MAX_SOURCE_BYTES * 4) / 3) + 64;
+export { MAX_LINK_CHARS };
 
 export type DecodedSource =
   | { readonly ok: true; readonly source: string }

@@ -7,8 +7,11 @@
  */
 import 'katex/dist/katex.min.css';
 import type { mat3 } from 'gl-matrix';
-import { lockSign, mat3FromQuat, quatFromEuler, rotationAngleBetween, wrapAngle } from '../../math';
-import type { AxisOrder } from '../../math';
+import { lockSign } from '../../math/gimbal';
+import { mat3FromQuat } from '../../math/quat';
+import { quatFromEuler, wrapAngle } from '../../math/euler';
+import { rotationAngleBetween } from '../../math/sphere';
+import type { AxisOrder } from '../../math/gimbal';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';

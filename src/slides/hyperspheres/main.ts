@@ -6,13 +6,9 @@
  * q. The reader picks q (axis and angle) and the direction u, and moves along the arc.
  */
 import 'katex/dist/katex.min.css';
-import {
-  angle4D,
-  greatCirclePoint,
-  quatFromAxisAngle,
-  stereographicProjection,
-  tangentAlongAxis,
-} from '../../math';
+import { angle4D, stereographicProjection } from '../../math/sphere';
+import { greatCirclePoint, tangentAlongAxis } from '../../math/hypersphere';
+import { quatFromAxisAngle } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, readoutLine } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';

@@ -11,17 +11,9 @@
  */
 import 'katex/dist/katex.min.css';
 import type { quat, ReadonlyQuat } from 'gl-matrix';
-import {
-  angularVelocity,
-  dot4,
-  lerp4,
-  nlerp,
-  normalizeQuat,
-  quatLength,
-  rotationAngleBetween,
-  slerp,
-  type QuatSampler,
-} from '../../math';
+import { angularVelocity, lerp4, nlerp, slerp, type QuatSampler } from '../../math/interpolate';
+import { dot4, normalizeQuat, quatLength } from '../../math/quat';
+import { rotationAngleBetween } from '../../math/sphere';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';

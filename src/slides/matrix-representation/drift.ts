@@ -8,15 +8,9 @@
  * Pure math, no DOM: the page runs it in slices (`advance`) so a long run never blocks.
  */
 import type { ReadonlyVec3 } from 'gl-matrix';
-import {
-  determinant,
-  mat3FromQuat,
-  orthogonalityError,
-  quatFromAxisAngle,
-  quatFromMat3,
-  reorthonormalize,
-  rotationAngleBetween,
-} from '../../math';
+import { determinant, orthogonalityError, reorthonormalize } from '../../math/matrix';
+import { mat3FromQuat, quatFromAxisAngle, quatFromMat3 } from '../../math/quat';
+import { rotationAngleBetween } from '../../math/sphere';
 
 const f = Math.fround;
 

@@ -10,14 +10,11 @@ import { mat4, type quat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { AXIS_COLORS, createAirplane, createArrow, type Vec3 } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import {
-  determinant,
-  greatCircleRotation,
-  mat3FromQuat,
-  quatFromEuler,
-  rotationAngleBetween,
-  slerp,
-} from '../../math';
+import { determinant } from '../../math/matrix';
+import { greatCircleRotation, rotationAngleBetween } from '../../math/sphere';
+import { mat3FromQuat } from '../../math/quat';
+import { quatFromEuler } from '../../math/euler';
+import { slerp } from '../../math/interpolate';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, uid } from '../../ui/dom';
 import { formatAngle, formatNumber, formatScientific } from '../../ui/format';

@@ -8,11 +8,11 @@ import type { quat } from 'gl-matrix';
 import {
   angularVelocity,
   createQuatSpline,
-  quatFromEuler,
   sampleQuatSpline,
   type QuatSpline,
   type SplineKind,
-} from '../../math';
+} from '../../math/interpolate';
+import { quatFromEuler } from '../../math/euler';
 import type { Bilingual } from '../../ui/strings';
 import {
   list,

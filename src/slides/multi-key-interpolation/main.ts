@@ -15,13 +15,8 @@ import type { quat, ReadonlyQuat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createTube, createWireSphere, type Color } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import {
-  conjugate,
-  rotateVec3,
-  sampleQuatSpline,
-  type QuatSpline,
-  type SplineKind,
-} from '../../math';
+import { conjugate, rotateVec3 } from '../../math/quat';
+import { sampleQuatSpline, type QuatSpline, type SplineKind } from '../../math/interpolate';
 import { ArcballControl, viewToWorldOf, type Ball } from '../../ui/arcball-control';
 import { ArcballOverlay } from '../../ui/arcball-overlay';
 import { bindUrlState } from '../../ui/demo-state';

@@ -7,13 +7,9 @@
  * while the airplane follows slerp along the chosen one.
  */
 import 'katex/dist/katex.min.css';
-import {
-  dot4,
-  greatArcBetween,
-  quatFromAxisAngle,
-  slerp,
-  type InterpolationPath,
-} from '../../math';
+import { dot4, quatFromAxisAngle } from '../../math/quat';
+import { greatArcBetween } from '../../math/hypersphere';
+import { slerp, type InterpolationPath } from '../../math/interpolate';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, readoutLine } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';

@@ -10,7 +10,6 @@ import 'katex/dist/katex.min.css';
 import { vec3 } from 'gl-matrix';
 import {
   formatUnitProduct,
-  hamilton,
   lectureComponent,
   productTerms,
   sumTerms,
@@ -18,7 +17,8 @@ import {
   UNIT_NAMES,
   type ProductTerm,
   type UnitIndex,
-} from '../../math';
+} from '../../math/quat-algebra';
+import { hamilton } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, readoutLine } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';

@@ -7,7 +7,8 @@
  */
 import 'katex/dist/katex.min.css';
 import { quat, type ReadonlyQuat } from 'gl-matrix';
-import { conjugate, hamilton, inverse, quatLength, seededRandom } from '../../math';
+import { conjugate, hamilton, inverse, quatLength } from '../../math/quat';
+import { seededRandom } from '../../math/random';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';

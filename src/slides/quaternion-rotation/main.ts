@@ -9,15 +9,12 @@ import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createArrow, createAxisLines } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
+import { axisAngleFromQuat, hamilton, quatFromAxisAngle, quatLength } from '../../math/quat';
 import {
-  axisAngleFromQuat,
   greatCircleRotation,
-  hamilton,
   longitudeLatitudeFromPoint,
-  quatFromAxisAngle,
-  quatLength,
   rotationAngleBetween,
-} from '../../math';
+} from '../../math/sphere';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';

@@ -9,7 +9,7 @@ import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createArrow, createAxisLines } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import { greatCircleRotation } from '../../math';
+import { greatCircleRotation } from '../../math/sphere';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion, formatTuple } from '../../ui/format';

@@ -10,13 +10,8 @@ import { mat4 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAxes, createAxisLines, createCube } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import {
-  normalizeQuat,
-  quatLength,
-  randomUnitQuat,
-  rotateVec3Sandwich,
-  seededRandom,
-} from '../../math';
+import { normalizeQuat, quatLength, rotateVec3Sandwich } from '../../math/quat';
+import { randomUnitQuat, seededRandom } from '../../math/random';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';

@@ -7,13 +7,12 @@
 import 'katex/dist/katex.min.css';
 import {
   formatUnitProduct,
-  hamilton,
-  quatFromAxisAngle,
   UNIT_INDICES,
   UNIT_NAMES,
   unitProduct,
   type UnitIndex,
-} from '../../math';
+} from '../../math/quat-algebra';
+import { hamilton, quatFromAxisAngle } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';

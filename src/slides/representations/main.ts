@@ -11,19 +11,19 @@ import { MeshRenderer } from '../../gl/renderer';
 import {
   axisAngleFromQuat,
   canonical,
-  determinant,
+  mat3FromQuat,
+  normalizeQuat,
+  quatFromAxisAngle,
+  quatFromMat3,
+  quatFromRotationVector,
+} from '../../math/quat';
+import { determinant, orthogonalityError, reorthonormalize } from '../../math/matrix';
+import {
   EULER_SEQUENCES,
   eulerFromQuat,
   gimbalLockDistance,
-  mat3FromQuat,
-  normalizeQuat,
-  orthogonalityError,
-  quatFromAxisAngle,
   quatFromEuler,
-  quatFromMat3,
-  quatFromRotationVector,
-  reorthonormalize,
-} from '../../math';
+} from '../../math/euler';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, uid } from '../../ui/dom';
 import { formatAngle, formatNumber, radiansToUnits, unitsToRadians } from '../../ui/format';

@@ -16,14 +16,8 @@ import {
   type Vec3,
 } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import {
-  conjugate,
-  greatCircleRotation,
-  hamilton,
-  mat3FromQuat,
-  quatFromAxisAngle,
-  rotateVec3,
-} from '../../math';
+import { conjugate, hamilton, mat3FromQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
+import { greatCircleRotation } from '../../math/sphere';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion, formatTuple } from '../../ui/format';

@@ -8,15 +8,11 @@ import { mat4 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { AXIS_COLORS, createArrow, createAxisLines, createCube } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import {
-  determinant,
-  greatCircleRotation,
-  mat3FromEuler,
-  mat3FromQuat,
-  randomUnitQuat,
-  reorthonormalize,
-  seededRandom,
-} from '../../math';
+import { determinant, reorthonormalize } from '../../math/matrix';
+import { greatCircleRotation } from '../../math/sphere';
+import { mat3FromEuler } from '../../math/euler';
+import { mat3FromQuat } from '../../math/quat';
+import { randomUnitQuat, seededRandom } from '../../math/random';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';

@@ -7,14 +7,14 @@
  * world reading of the turns in reverse order.
  */
 import 'katex/dist/katex.min.css';
+import { mat3FromQuat } from '../../math/quat';
 import {
-  mat3FromQuat,
   quatFromSequence,
   reversedSequence,
   sequenceConvention,
   type AxisFrame,
-  type AxisIndex,
-} from '../../math';
+} from '../../math/sequence';
+import { type AxisIndex } from '../../math/euler';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { heading, legend } from '../../ui/localized';

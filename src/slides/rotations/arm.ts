@@ -13,7 +13,7 @@ import {
   type Mesh,
   type Vec3,
 } from '../../gl/geometry';
-import { hamilton, quatFromAxisAngle, rotateVec3 } from '../../math';
+import { hamilton, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
 
 export const BASE_HEIGHT = 0.35;
 export const LINK_LENGTHS = [1.1, 0.9] as const;

@@ -4,7 +4,8 @@
  */
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
-import { rotateVec3, wrapAngle } from '../../math';
+import { rotateVec3 } from '../../math/quat';
+import { wrapAngle } from '../../math/euler';
 import { MeshRenderer } from '../../gl/renderer';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';

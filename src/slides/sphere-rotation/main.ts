@@ -18,13 +18,8 @@ import {
   type Vec3,
 } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import {
-  axisAngleFromQuat,
-  greatCircleRotation,
-  longitudeLatitudeFromPoint,
-  quatFromAxisAngle,
-  rotateVec3,
-} from '../../math';
+import { axisAngleFromQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
+import { greatCircleRotation, longitudeLatitudeFromPoint } from '../../math/sphere';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, readoutLine } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';

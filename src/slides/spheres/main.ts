@@ -23,16 +23,8 @@ import {
   type Vec3,
 } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import {
-  conjugate,
-  dot4,
-  greatCircleRotation,
-  hamilton,
-  mat3FromQuat,
-  pointFromLongitudeLatitude,
-  rotateVec3,
-  sameRotation,
-} from '../../math';
+import { conjugate, dot4, hamilton, mat3FromQuat, rotateVec3, sameRotation } from '../../math/quat';
+import { greatCircleRotation, pointFromLongitudeLatitude } from '../../math/sphere';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, readoutLine } from '../../ui/dom';
 import { formatAngle } from '../../ui/format';

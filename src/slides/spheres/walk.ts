@@ -15,12 +15,12 @@ import type { quat, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
 import {
   composeRotations,
   conjugate,
-  greatCircleRotation,
   hamilton,
   quatFromAxisAngle,
   quatFromMat3,
   rotateVec3,
-} from '../../math';
+} from '../../math/quat';
+import { greatCircleRotation } from '../../math/sphere';
 
 export const MOVES = [
   'forward',

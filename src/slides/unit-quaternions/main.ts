@@ -6,15 +6,8 @@
  * p and q cuts S³ in a great circle, drawn flat beside the two airplanes.
  */
 import 'katex/dist/katex.min.css';
-import {
-  angle4D,
-  conjugate,
-  dot4,
-  hamilton,
-  quatFromAxisAngle,
-  quatLength,
-  rotationAngleBetween,
-} from '../../math';
+import { angle4D, rotationAngleBetween } from '../../math/sphere';
+import { conjugate, dot4, hamilton, quatFromAxisAngle, quatLength } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, svg } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';

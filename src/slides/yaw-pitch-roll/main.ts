@@ -5,7 +5,7 @@
  * intrinsic sequences can be mounted.
  */
 import 'katex/dist/katex.min.css';
-import { rotateVec3 } from '../../math';
+import { rotateVec3 } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';

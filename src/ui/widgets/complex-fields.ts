@@ -3,7 +3,7 @@
  * φ = arg z (in the reader's units). Each row commits as a whole, on Enter or when focus leaves it,
  * and only if its text changed; a bad entry is refused with a message under its row.
  */
-import { complexAbs, complexArg, complexFromPolar } from '../../math';
+import { complexAbs, complexArg, complexFromPolar } from '../../math/complex';
 import type { Complex } from '../complex-text';
 import { h, uid } from '../dom';
 import {

@@ -2,7 +2,7 @@
  * Pieces of the complex-number readouts: names in their point's colour, formulas written with live
  * numbers (HTML: there is no KaTeX at run time), and angle sums that say when they wrapped.
  */
-import { wrapAngle } from '../../math';
+import { wrapAngle } from '../../math/euler';
 import type { Complex } from '../complex-text';
 import { formatComplex } from '../complex-text';
 import { h } from '../dom';

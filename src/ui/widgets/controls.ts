@@ -1,5 +1,5 @@
 /** Toggles and the play/pause button, as real buttons with aria-pressed. */
-import { EULER_SEQUENCES, isIntrinsic, type EulerSequence } from '../../math';
+import { EULER_SEQUENCES, isIntrinsic, type EulerSequence } from '../../math/euler';
 import { h } from '../dom';
 import { onPreferencesChange } from '../preferences';
 import { t, type Bilingual } from '../strings';

@@ -2,7 +2,7 @@
  * The world/body switch: two buttons (aria-pressed) that say about which axes a sequence of turns
  * is read, the fixed world axes (extrinsic) or the body's moving axes (intrinsic).
  */
-import type { AxisFrame } from '../../math';
+import type { AxisFrame } from '../../math/sequence';
 import { h } from '../dom';
 import { onPreferencesChange } from '../preferences';
 import { t, type Bilingual } from '../strings';

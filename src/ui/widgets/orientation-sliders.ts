@@ -5,7 +5,7 @@
  * in [−180°, 180°], pitch in [−90°, 90°]), so the numbers shown are the ones a conversion returns.
  */
 import type { quat } from 'gl-matrix';
-import { quatFromEuler } from '../../math';
+import { quatFromEuler } from '../../math/euler';
 import { h } from '../dom';
 import { legend } from '../localized';
 import type { Bilingual } from '../strings';

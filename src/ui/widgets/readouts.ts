@@ -3,7 +3,7 @@
  * its rotation checks, R Rᵀ = I and det R = 1, which turn red when they fail.
  */
 import type { ReadonlyMat3, ReadonlyQuat } from 'gl-matrix';
-import { determinant, orthogonalityError } from '../../math';
+import { determinant, orthogonalityError } from '../../math/matrix';
 import { h } from '../dom';
 import { formatNumber, formatScientific } from '../format';
 import { onPreferencesChange } from '../preferences';

@@ -3,7 +3,8 @@
  * applied, each an axis (x, y, z, or none when rows may be left empty) and an angle slider with its
  * typed field. Empty rows are skipped, so a three-row editor holds zero to three turns.
  */
-import type { AxisIndex, ElementaryRotation } from '../../math';
+import type { AxisIndex } from '../../math/euler';
+import type { ElementaryRotation } from '../../math/sequence';
 import { h, uid } from '../dom';
 import { onPreferencesChange } from '../preferences';
 import type { Sequence } from '../sequence-state';

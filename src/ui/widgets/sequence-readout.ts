@@ -4,16 +4,16 @@
  * orientations, ‖A − B‖ with its verdict.
  */
 import type { ReadonlyMat3, ReadonlyQuat } from 'gl-matrix';
+import { dot4 } from '../../math/quat';
 import {
-  dot4,
   frobeniusDistance,
   mat3FromSequence,
   quatFromSequence,
-  rotationAngleBetween,
   sameOrientation,
   sequenceConvention,
   type AxisFrame,
-} from '../../math';
+} from '../../math/sequence';
+import { rotationAngleBetween } from '../../math/sphere';
 import { h } from '../dom';
 import { formatAngle, formatNumber, radiansToUnits } from '../format';
 import { getUnits, onPreferencesChange } from '../preferences';
