@@ -24,6 +24,30 @@ export default tseslint.config(
     },
   },
   {
+    // Nothing typed, pasted, dropped, linked or logged may reach the page as HTML: the site builds
+    // its DOM with h()/textContent only, and these sinks are refused outright.
+    files: ['src/**/*.ts'],
+    rules: {
+      'no-restricted-properties': [
+        'error',
+        ...['innerHTML', 'outerHTML', 'insertAdjacentHTML', 'createContextualFragment'].map(
+          (property) => ({ property, message: 'Build DOM with h() and textContent.' }),
+        ),
+      ],
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: "MemberExpression[property.name='write'][object.name='document']",
+          message: 'Build DOM with h() and textContent.',
+        },
+        {
+          selector: "NewExpression[callee.name='DOMParser']",
+          message: 'Build DOM with h() and textContent.',
+        },
+      ],
+    },
+  },
+  {
     // The service worker's template runs in a ServiceWorkerGlobalScope, not in a page.
     files: ['build/service-worker.js'],
     languageOptions: { globals: { ...globals.serviceworker } },

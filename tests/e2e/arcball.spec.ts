@@ -4,7 +4,6 @@
  * canvas publishes as data- attributes) and compared with the full-precision quaternion the canvas
  * publishes too (`data-quaternion`, gl-matrix order x, y, z, w).
  */
-import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import {
   arcballPoint,
@@ -16,6 +15,7 @@ import {
 } from '../../src/math';
 import { watchConsole } from './console';
 import { distinctColours } from './pixels';
+import { accessibilityViolations } from './a11y';
 
 const SLIDE = './slides/arcball/';
 const PLAYGROUND = './playground/';
@@ -503,8 +503,7 @@ test.describe('playground', () => {
   test('has no accessibility violations (axe-core), in both languages', async ({ page }) => {
     for (const lang of ['pt', 'en']) {
       await open(page, `${PLAYGROUND}?lang=${lang}`);
-      const results = await new AxeBuilder({ page }).analyze();
-      expect(results.violations.map((v) => `${v.id}: ${v.help} (${v.nodes.length})`)).toEqual([]);
+      expect(await accessibilityViolations(page)).toEqual([]);
     }
   });
 });

@@ -57,3 +57,37 @@ test('markup in the address shows as text in the notice, and no element is made 
   expect(await page.evaluate(() => (window as { __pwned?: number }).__pwned)).toBeUndefined();
   expect(problems).toEqual([]);
 });
+
+test('markup pasted in a field or dropped as a file shows as text, and no element is made of it', async ({
+  page,
+}) => {
+  const problems = watchConsole(page);
+  await reportCspViolations(page);
+  const markup = '<img src=x onerror="window.__pwned=1">';
+  const pwned = () => page.evaluate(() => (window as { __pwned?: number }).__pwned);
+
+  await page.goto(`./${slidePath('representations')}?lang=en`);
+  const box = page.locator('.paste-box');
+  await box.fill(`${markup} 1 2 3`);
+  await page.getByRole('button', { name: 'Read' }).click();
+  await expect(box).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('.paste-result')).not.toBeEmpty();
+  await expect(page.locator('main img')).toHaveCount(0);
+  expect(await pwned()).toBeUndefined();
+
+  await page.goto(`./${slidePath('arcball')}?lang=en`);
+  await expect(page.locator('.stage-canvas')).toBeVisible();
+  await page.locator('.stage-canvas').evaluate((canvas, markup) => {
+    const data = new DataTransfer();
+    const text = `# ${markup}\nv 0 0 0\nv 1 0 0\n${markup}\nf 1 2 9\n`;
+    data.items.add(new File([text], `${markup}.obj`, { type: 'text/plain' }));
+    for (const type of ['dragenter', 'dragover', 'drop'])
+      canvas.dispatchEvent(
+        new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }),
+      );
+  }, markup);
+  await expect(page.locator('.obj-status')).toContainText('<img');
+  await expect(page.locator('main img')).toHaveCount(0);
+  expect(await pwned()).toBeUndefined();
+  expect(problems).toEqual([]);
+});

@@ -3,11 +3,11 @@
  * swipes, speaks both languages, embeds, keeps its state in the URL, survives bad URLs, and passes
  * axe-core.
  */
-import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import { slides } from '../../src/slides/manifest';
 import { reportCspViolations, watchConsole } from './console';
 import { distinctColours } from './pixels';
+import { accessibilityViolations } from './a11y';
 
 const path = (slug: string, query = '') => `./slides/${slug}/${query}`;
 
@@ -162,8 +162,7 @@ for (const [index, slide] of slides.entries()) {
     test('has no accessibility violations (axe-core), in both languages', async ({ page }) => {
       for (const lang of ['pt', 'en']) {
         await openSlide(page, slide.slug, `?lang=${lang}`);
-        const results = await new AxeBuilder({ page }).analyze();
-        expect(results.violations.map((v) => `${v.id}: ${v.help} (${v.nodes.length})`)).toEqual([]);
+        expect(await accessibilityViolations(page)).toEqual([]);
       }
     });
   });
