@@ -34,6 +34,19 @@ export default tseslint.config(
           (property) => ({ property, message: 'Build DOM with h() and textContent.' }),
         ),
       ],
+      // The math index re-exports every module; importing it ties them all to every page's chunk.
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              regex: '^(\\.\\./)+math$',
+              message:
+                'Import the module itself (../math/quat), so a page loads only what it uses.',
+            },
+          ],
+        },
+      ],
       'no-restricted-syntax': [
         'error',
         {
