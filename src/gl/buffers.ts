@@ -21,6 +21,24 @@ export function createBuffer(
   return buffer;
 }
 
+/** How many times each context has been lost so far (counted from the first mesh made in it). */
+const losses = new WeakMap<WebGL2RenderingContext, { count: number }>();
+
+/**
+ * The context's loss count, a generation: GL objects made in one generation died with it, and
+ * deleting them in the next one only makes the browser warn that they belong to another context.
+ */
+function generation(gl: WebGL2RenderingContext): { count: number } {
+  let counter = losses.get(gl);
+  if (!counter) {
+    const made = { count: 0 };
+    counter = made;
+    losses.set(gl, made);
+    gl.canvas?.addEventListener?.('webglcontextlost', () => made.count++);
+  }
+  return counter;
+}
+
 /** A mesh on the GPU: its vertex array, how to draw it, and how to free it. */
 export interface GpuMesh {
   readonly vao: WebGLVertexArrayObject;
@@ -33,6 +51,8 @@ export interface GpuMesh {
 
 /** Uploads a mesh: one buffer per attribute, an index buffer, and the vertex array tying them. */
 export function createGpuMesh(gl: WebGL2RenderingContext, mesh: Mesh): GpuMesh {
+  const counter = generation(gl);
+  const born = counter.count;
   const vao = gl.createVertexArray();
   gl.bindVertexArray(vao);
   const buffers: WebGLBuffer[] = [];
@@ -68,6 +88,8 @@ export function createGpuMesh(gl: WebGL2RenderingContext, mesh: Mesh): GpuMesh {
       gl.bindVertexArray(null);
     },
     dispose() {
+      // Made before the context was lost (a scene rebuilding after a restore): already gone.
+      if (counter.count !== born) return;
       gl.deleteVertexArray(vao);
       for (const buffer of buffers) gl.deleteBuffer(buffer);
     },

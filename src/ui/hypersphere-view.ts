@@ -192,6 +192,9 @@ export class HypersphereView {
 
   private setup(gl: WebGL2RenderingContext): void {
     this.gl = gl;
+    // After a lost context is restored, the cached markers and arcs hold dead GL objects: make
+    // them again (their disposal is a no-op now).
+    this.markers.clear();
     this.renderer = new MeshRenderer(gl);
     this.glass.setup(gl);
     this.unitMarker.setup(gl);
