@@ -294,7 +294,8 @@ mountSlide((context) => {
   );
   context.readouts.append(
     heading({ pt: 'A corrida em t', en: 'The race at t' }),
-    table,
+    // The table scrolls inside its block on a phone rather than widening the page.
+    h('div', { className: 'table-scroll' }, table),
     keysLine,
     speedLine,
     normNote,

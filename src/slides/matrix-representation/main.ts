@@ -409,7 +409,13 @@ mountSlide((context) => {
         progress,
         timing,
       ),
-      h('div', { className: 'drift-output' }, plotHost, checkpoints),
+      // The table scrolls inside its block on a phone rather than widening the page.
+      h(
+        'div',
+        { className: 'drift-output' },
+        plotHost,
+        h('div', { className: 'table-scroll' }, checkpoints),
+      ),
     ),
   );
   // After the demo's section, not in it: the sticky 3D view would slide over it on scroll.
