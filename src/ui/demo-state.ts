@@ -8,6 +8,16 @@ import { readUrl, writeUrl } from './url-state-dom';
 
 type Mutable<T> = { -readonly [K in keyof T]: T[K] };
 
+declare global {
+  interface Window {
+    /**
+     * Set in test builds (`--mode test`) only: each bound state's keys and field types, so the
+     * end-to-end drills can write malformed values for the keys a page really reads.
+     */
+    urlStateTest?: Record<string, string>[];
+  }
+}
+
 export interface BoundState<S extends Schema> {
   /** The current values; the demo changes them, then calls `save`. */
   readonly values: Mutable<Values<S>>;
@@ -19,6 +29,10 @@ export function bindUrlState<S extends Schema>(
   state: UrlState<S>,
   context: DemoContext,
 ): BoundState<S> {
+  if (import.meta.env.MODE === 'test' && typeof window !== 'undefined') {
+    const fields = Object.entries(state.schema).map(([key, field]) => [key, field.type]);
+    (window.urlStateTest ??= []).push(Object.fromEntries(fields));
+  }
   const { values, notices } = readUrl(state);
   if (notices.length > 0) context.showNotices(notices.map((notice) => notice.message));
   const current = { ...values } as Mutable<Values<S>>;
