@@ -1,0 +1,184 @@
+#!/usr/bin/env node
+/**
+ * Lighthouse 12 on every page of the production build (`dist/`, from `vite build`), served by
+ * `vite preview`, with the desktop preset, in the Chromium the end-to-end tests use (headless, WebGL
+ * on SwiftShader). Prints the four category scores per page and the audits that fall short, and
+ * writes bench/results/lighthouse.json (issue 10: performance ≥ 95, accessibility 100, best
+ * practices ≥ 95).
+ *
+ *   npm run bench:lighthouse                       # every page: about half a minute each
+ *   node bench/lighthouse.mjs --only rotations,arcball,title
+ *   node bench/lighthouse.mjs --strict             # exit code 1 when a page misses a target
+ *
+ * One browser serves every run: it is started with a remote-debugging port, and Lighthouse opens
+ * a fresh tab per page through it (what its CLI does per run, without a browser start each time).
+ */
+import { spawn } from 'node:child_process';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import lighthouse, { desktopConfig } from 'lighthouse';
+import { preview } from 'vite';
+import { CHROMIUM_FLAGS, chromiumExecutable } from './chromium.mjs';
+import { benchOptions, demoPages } from './pages.mjs';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+const options = benchOptions();
+const port = Number(process.env.BENCH_PORT ?? 4424);
+const debuggingPort = port + 1;
+
+export const TARGETS = { performance: 95, accessibility: 100, 'best-practices': 95 };
+const CATEGORIES = ['performance', 'accessibility', 'best-practices', 'seo'];
+
+const pages = options.pick([{ name: 'title', path: '' }, ...demoPages()]);
+
+/** Chromium with a debugging port, as Lighthouse's own launcher starts it; resolves once it listens. */
+async function startChromium() {
+  const profile = mkdtempSync(join(tmpdir(), 'lighthouse-'));
+  const child = spawn(
+    chromiumExecutable(),
+    [
+      '--headless=new',
+      ...CHROMIUM_FLAGS,
+      `--remote-debugging-port=${debuggingPort}`,
+      `--user-data-dir=${profile}`,
+      '--disable-extensions',
+      '--no-default-browser-check',
+      'about:blank',
+    ],
+    { stdio: ['ignore', 'ignore', 'pipe'] },
+  );
+  await new Promise((done, fail) => {
+    let log = '';
+    child.stderr.on('data', (chunk) => {
+      log += chunk;
+      if (log.includes('DevTools listening on')) done();
+    });
+    child.on('exit', (code) => fail(new Error(`Chromium exited (${code}):\n${log}`)));
+  });
+  return {
+    async stop() {
+      const exited = new Promise((done) => child.once('exit', done));
+      child.kill();
+      await exited;
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/** One row of an audit's details, without the screenshots and long snippets. */
+function brief(item) {
+  const out = {};
+  for (const [key, value] of Object.entries(item)) {
+    if (value && typeof value === 'object') {
+      if (value.type === 'node') out[key] = value.selector ?? value.snippet?.slice(0, 120);
+      else if (value.type === 'source-location') out[key] = `${value.url}:${value.line}`;
+      else if (!Array.isArray(value)) continue;
+    } else out[key] = value;
+  }
+  return out;
+}
+
+function summary(lhr) {
+  const scores = Object.fromEntries(
+    CATEGORIES.map((id) => [id, Math.round((lhr.categories[id]?.score ?? 0) * 100)]),
+  );
+  // The audits that count in a category and did not pass, with what Lighthouse says of them.
+  const failing = [];
+  for (const id of CATEGORIES) {
+    for (const ref of lhr.categories[id]?.auditRefs ?? []) {
+      const audit = lhr.audits[ref.id];
+      if (!audit || audit.score === null || audit.score >= 0.9) continue;
+      if (audit.scoreDisplayMode === 'notApplicable' || audit.scoreDisplayMode === 'manual')
+        continue;
+      failing.push({
+        category: id,
+        id: ref.id,
+        weight: ref.weight,
+        score: audit.score,
+        value: audit.displayValue ?? '',
+        title: audit.title,
+        // What it points at (the elements that shifted, the scripts that ran…), first few rows.
+        items: (audit.details?.items ?? []).slice(0, 6).map(brief),
+      });
+    }
+  }
+  const metrics = Object.fromEntries(
+    [
+      'first-contentful-paint',
+      'largest-contentful-paint',
+      'total-blocking-time',
+      'cumulative-layout-shift',
+      'speed-index',
+    ].map((id) => [id, lhr.audits[id]?.numericValue ?? null]),
+  );
+  // Where the main thread's time went, whatever the scores (the tasks over 50 ms make the TBT).
+  const longTasks = (lhr.audits['long-tasks']?.details?.items ?? []).slice(0, 8).map(brief);
+  const bootup = (lhr.audits['bootup-time']?.details?.items ?? []).slice(0, 6).map(brief);
+  return { scores, failing, metrics, longTasks, bootup, warnings: lhr.runWarnings };
+}
+
+const server = await preview({ root, logLevel: 'warn', preview: { port, strictPort: false } });
+const base = server.resolvedUrls?.local[0] ?? `http://localhost:${port}/`;
+const browser = await startChromium();
+const rows = [];
+try {
+  for (const page of pages) {
+    const started = Date.now();
+    const result = await lighthouse(
+      base + page.path,
+      { port: debuggingPort, output: 'json', logLevel: 'error', onlyCategories: CATEGORIES },
+      desktopConfig,
+    );
+    if (!result) throw new Error(`Lighthouse gave no result for ${page.name}`);
+    const row = { page: page.name, url: base + page.path, ...summary(result.lhr) };
+    rows.push(row);
+    process.stderr.write(
+      `${page.name}: ${CATEGORIES.map((c) => row.scores[c]).join(' / ')} (${((Date.now() - started) / 1000).toFixed(0)} s)\n`,
+    );
+  }
+} finally {
+  await browser.stop();
+  await new Promise((done) => server.httpServer.close(() => done()));
+}
+
+const lines = [
+  '| page | performance | accessibility | best practices | SEO | LCP (ms) | TBT (ms) | CLS | pass |',
+  '| ---- | ----------: | ------------: | -------------: | --: | -------: | -------: | --: | :--: |',
+];
+const missed = [];
+for (const row of rows) {
+  const short = Object.entries(TARGETS).filter(([id, min]) => row.scores[id] < min);
+  if (short.length) missed.push(row.page);
+  const m = row.metrics;
+  lines.push(
+    `| ${row.page} | ${row.scores.performance} | ${row.scores.accessibility} | ${row.scores['best-practices']} | ${row.scores.seo} | ` +
+      `${Math.round(m['largest-contentful-paint'] ?? 0)} | ${Math.round(m['total-blocking-time'] ?? 0)} | ` +
+      `${(m['cumulative-layout-shift'] ?? 0).toFixed(3)} | ${short.length ? `**${short.map(([id]) => id).join(', ')}**` : 'yes'} |`,
+  );
+}
+console.log(lines.join('\n'));
+const audits = new Map();
+for (const row of rows) {
+  for (const audit of row.failing) {
+    const key = `${audit.category}: ${audit.title} (${audit.id})`;
+    audits.set(key, [
+      ...(audits.get(key) ?? []),
+      `${row.page}${audit.value ? ` ${audit.value}` : ''}`,
+    ]);
+  }
+}
+if (audits.size) {
+  console.log('\nAudits below 0.9:');
+  for (const [key, where] of audits) console.log(`- ${key}: ${where.join(', ')}`);
+}
+mkdirSync(resolve(root, 'bench/results'), { recursive: true });
+writeFileSync(
+  resolve(root, 'bench/results/lighthouse.json'),
+  JSON.stringify({ targets: TARGETS, pages: rows }, null, 2) + '\n',
+);
+if (missed.length) {
+  console.log(`\nMissed: ${missed.join(', ')}`);
+  if (options.strict) process.exitCode = 1;
+}
