@@ -36,20 +36,40 @@ export function createContext(
 
 let software: boolean | undefined;
 
+/** Where the answer is kept for the tab's other pages (sessionStorage: the renderer stays put). */
+const SOFTWARE_KEY = 'lesson.software-webgl';
+
 /**
- * Whether this browser's WebGL renders on the CPU. Asked once per page, of a throw-away 1×1
- * context that is released at once.
+ * Whether this browser's WebGL renders on the CPU. Asked once per tab, of a throw-away 1×1 context
+ * that is released at once; the answer is kept in sessionStorage, because on a software renderer
+ * that context costs 100–300 ms of the page's start (a GPU-process round trip per query).
  */
 export function isSoftwareRenderer(): boolean {
   if (software !== undefined) return software;
-  software = false;
+  try {
+    const stored = sessionStorage.getItem(SOFTWARE_KEY);
+    if (stored === '1' || stored === '0') return (software = stored === '1');
+  } catch {
+    // Storage disabled: ask the renderer on every page.
+  }
+  const answer = probeSoftwareRenderer();
+  try {
+    // No answer (no context, an error): antialiasing stays on, and the next page asks again.
+    if (answer !== undefined) sessionStorage.setItem(SOFTWARE_KEY, answer ? '1' : '0');
+  } catch {
+    // As above.
+  }
+  return (software = answer ?? false);
+}
+
+function probeSoftwareRenderer(): boolean | undefined {
   try {
     const canvas =
       typeof OffscreenCanvas !== 'undefined'
         ? new OffscreenCanvas(1, 1)
         : document.createElement('canvas');
     const gl = canvas.getContext('webgl2') as WebGL2RenderingContext | null;
-    if (!gl) return software;
+    if (!gl) return undefined;
     let renderer = String(gl.getParameter(gl.RENDERER));
     // Chromium answers a generic name; the real one needs the debug extension (Firefox gives it
     // directly, and warns when the extension is asked for, so it is asked only when needed).
@@ -57,12 +77,11 @@ export function isSoftwareRenderer(): boolean {
       const info = gl.getExtension('WEBGL_debug_renderer_info');
       if (info) renderer = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
     }
-    software = /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
     gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
   } catch {
-    // No answer: keep antialiasing on.
+    return undefined;
   }
-  return software;
 }
 
 const MESSAGES = {
