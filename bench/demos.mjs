@@ -25,7 +25,7 @@
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { preview } from 'vite';
 import { launchChromium } from './chromium.mjs';
 import { benchOptions, demoPages } from './pages.mjs';
@@ -45,7 +45,7 @@ const IDLE_MS = 2000;
  * the contexts and the ResizeObservers put on canvases. Contexts made in a frame are also reported
  * to the top page through WeakRefs, so a removed iframe's are seen to go without being kept alive.
  */
-function instrument() {
+export function instrument() {
   const bench = {
     contexts: [],
     observers: [],
@@ -139,7 +139,7 @@ function instrument() {
 }
 
 /** In the page: the frame time of one canvas, its frames forced through its FrameLoop. */
-async function frameTimes({ index, frames, warmUp }) {
+export async function frameTimes({ index, frames, warmUp }) {
   const bench = window.__bench;
   const entry = bench.contexts.filter((c) => c.canvas.isConnected)[index];
   const canvas = entry?.canvas;
@@ -197,9 +197,14 @@ async function frameTimes({ index, frames, warmUp }) {
     scripts.push(drawn - start);
     ({ triangles, lines, draws } = entry);
   }
+  // The medians of successive batches of 10 frames: how much the machine's load moved the figure.
+  const mid = (values) => [...values].sort((a, b) => a - b)[values.length >> 1];
+  const batches = [];
+  for (let i = 0; i + 10 <= times.length; i += 10) batches.push(mid(times.slice(i, i + 10)));
   times.sort((a, b) => a - b);
   scripts.sort((a, b) => a - b);
   return {
+    batchMediansMs: batches,
     scriptMs: scripts.length ? scripts[scripts.length >> 1] : null,
     width: gl.drawingBufferWidth,
     height: gl.drawingBufferHeight,
@@ -213,17 +218,37 @@ async function frameTimes({ index, frames, warmUp }) {
   };
 }
 
-/** In the page: sizes every demo canvas (WebGL, on the page) to exactly 800×600 CSS px (content box). */
-function sizeCanvases() {
+/**
+ * In the page: sizes demo canvas `index` (WebGL, on the page) to exactly 800×600 CSS px (content
+ * box) and scrolls it into view; the others get their own size back (two canvases of 800×600 on
+ * screen make each frame composite both: 17 ms more on SwiftShader). Returns the count.
+ */
+export function sizeCanvas(index) {
   const canvases = window.__bench.contexts.map((c) => c.canvas).filter((c) => c.isConnected);
-  for (const canvas of canvases) {
-    canvas.style.boxSizing = 'content-box';
-    canvas.style.width = '800px';
-    canvas.style.height = '600px';
-    canvas.style.maxWidth = 'none';
-    canvas.style.maxHeight = 'none';
-    canvas.style.aspectRatio = 'auto';
-  }
+  const size = {
+    boxSizing: 'content-box',
+    width: '800px',
+    height: '600px',
+    maxWidth: 'none',
+    maxHeight: 'none',
+    aspectRatio: 'auto',
+  };
+  canvases.forEach((canvas, i) => {
+    for (const [key, value] of Object.entries(size)) canvas.style[key] = i === index ? value : '';
+    canvas.style.transform = '';
+  });
+  // A canvas the grown one now covers (the exercise's two views side by side) moves just below
+  // it: overlapping WebGL layers cost the compositor more than the page ever does.
+  const grown = canvases[index]?.getBoundingClientRect();
+  canvases.forEach((canvas, i) => {
+    const box = canvas.getBoundingClientRect();
+    const overlaps =
+      grown && box.left < grown.right && grown.left < box.right && box.top < grown.bottom;
+    if (i !== index && overlaps && box.bottom > grown.top) {
+      canvas.style.transform = `translateY(${Math.ceil(grown.bottom - box.top + 8)}px)`;
+    }
+  });
+  canvases[index]?.scrollIntoView();
   return canvases.length;
 }
 
@@ -301,13 +326,10 @@ async function measurePage(browser, base, page) {
   await tab.waitForTimeout(IDLE_MS);
   result.idleDraws = (await tab.evaluate(() => window.__bench.draws)) - before;
   // (a) Frame time of each stage canvas at 800×600.
-  const count = await tab.evaluate(sizeCanvases);
   result.canvases = [];
-  for (let index = 0; index < count; index++) {
-    await tab.evaluate(
-      (i) => window.__bench.contexts.filter((c) => c.canvas.isConnected)[i].canvas.scrollIntoView(),
-      index,
-    );
+  for (let index = 0, count = 1; index < count; index++) {
+    count = await tab.evaluate(sizeCanvas, index);
+    if (count === 0) break;
     await tab.waitForTimeout(150);
     result.canvases.push(
       await tab.evaluate(frameTimes, { index, frames: FRAMES, warmUp: WARM_UP }),
@@ -412,13 +434,20 @@ const ok = (pass) => (pass ? 'yes' : '**no**');
 function report(rows, walk, churn) {
   const lines = [];
   lines.push(
-    '| page | canvases | frame median (ms) | p90 | triangles | draws/frame | idle draws (2 s) | autoplay (ms) | first draw (ms) | pass |',
-    '| ---- | -------: | ----------------: | --: | --------: | ----------: | ---------------: | ------------: | --------------: | :--: |',
+    '| page | canvases | frame median (ms) | batches (ms) | JS (ms) | triangles | draws/frame | idle draws (2 s) | autoplay (ms) | first draw (ms) | pass |',
+    '| ---- | -------: | ----------------: | -----------: | ------: | --------: | ----------: | ---------------: | ------------: | --------------: | :--: |',
   );
   const failures = [];
   for (const row of rows) {
     const canvases = row.canvases.filter(Boolean);
-    const p90 = canvases.length ? Math.max(...canvases.map((c) => c.p90Ms ?? 0)) : null;
+    // The slowest canvas's batches and script time (pages with two demos: the slower).
+    const worst = canvases.reduce(
+      (a, c) => (!a || (c.medianMs ?? 0) > (a.medianMs ?? 0) ? c : a),
+      null,
+    );
+    const batches = worst?.batchMediansMs.length
+      ? `${f(Math.min(...worst.batchMediansMs))}–${f(Math.max(...worst.batchMediansMs))}`
+      : '—';
     const draws = canvases.reduce((s, c) => s + c.drawsPerFrame, 0);
     const miss = [];
     if (row.frameMs === null || row.frameMs > TARGETS.frameMs) miss.push('frame');
@@ -428,7 +457,7 @@ function report(rows, walk, churn) {
     row.missed = miss;
     if (miss.length) failures.push(`${row.page}: ${miss.join(', ')}`);
     lines.push(
-      `| ${row.page} | ${row.canvases.length} | ${f(row.frameMs, 2)} | ${f(p90, 2)} | ${row.triangles} | ${draws} | ${row.idleDraws} | ${row.settleMs === null ? 'never stops' : row.settleMs < 500 ? '—' : row.settleMs} | ${f(row.firstDrawMs, 0)} | ${miss.length ? `**${miss.join(', ')}**` : 'yes'} |`,
+      `| ${row.page} | ${row.canvases.length} | ${f(row.frameMs, 2)} | ${batches} | ${f(worst?.scriptMs, 2)} | ${row.triangles} | ${draws} | ${row.idleDraws} | ${row.settleMs === null ? 'never stops' : row.settleMs < 500 ? '—' : row.settleMs} | ${f(row.firstDrawMs, 0)} | ${miss.length ? `**${miss.join(', ')}**` : 'yes'} |`,
     );
   }
   const [first, second] = walk;
@@ -472,43 +501,48 @@ function report(rows, walk, churn) {
   return { table: lines.join('\n'), failures };
 }
 
-const pages = options.pick(demoPages());
-const server = await preview({
-  root,
-  logLevel: 'warn',
-  preview: { port, strictPort: false },
-  plugins: [benchPages],
-});
-const base = server.resolvedUrls?.local[0] ?? `http://localhost:${port}/`;
-const browser = await launchChromium();
-let rows = [],
-  walk = [[], []],
-  churn = null;
-try {
-  for (const page of pages) {
-    const row = await measurePage(browser, base, page);
-    rows.push(row);
-    process.stderr.write(
-      `${page.name}: frame ${f(row.frameMs, 2)} ms, idle ${row.idleDraws}, first ${f(row.firstDrawMs, 0)} ms\n`,
-    );
+/** Measures the pages given on the command line (all by default), prints the tables, writes the JSON. */
+async function main() {
+  const pages = options.pick(demoPages());
+  const server = await preview({
+    root,
+    logLevel: 'warn',
+    preview: { port, strictPort: false },
+    plugins: [benchPages],
+  });
+  const base = server.resolvedUrls?.local[0] ?? `http://localhost:${port}/`;
+  const browser = await launchChromium();
+  let rows = [],
+    walk = [[], []],
+    churn = null;
+  try {
+    for (const page of pages) {
+      const row = await measurePage(browser, base, page);
+      rows.push(row);
+      process.stderr.write(
+        `${page.name}: frame ${f(row.frameMs, 2)} ms, idle ${row.idleDraws}, first ${f(row.firstDrawMs, 0)} ms\n`,
+      );
+    }
+    if (!options.has('--no-memory')) {
+      walk = await memoryWalk(browser, base, pages);
+      churn = await embedChurn(browser, base);
+    }
+  } finally {
+    await browser.close();
+    await new Promise((done) => server.httpServer.close(() => done()));
   }
-  if (!options.has('--no-memory')) {
-    walk = await memoryWalk(browser, base, pages);
-    churn = await embedChurn(browser, base);
+
+  const { table, failures } = report(rows, walk, churn);
+  console.log(table);
+  mkdirSync(resolve(root, 'bench/results'), { recursive: true });
+  writeFileSync(
+    resolve(root, 'bench/results/demos.json'),
+    JSON.stringify({ targets: TARGETS, pages: rows, walk, churn }, null, 2) + '\n',
+  );
+  if (failures.length) {
+    console.log(`\nMissed: ${failures.join('; ')}`);
+    if (options.strict) process.exitCode = 1;
   }
-} finally {
-  await browser.close();
-  await new Promise((done) => server.httpServer.close(() => done()));
 }
 
-const { table, failures } = report(rows, walk, churn);
-console.log(table);
-mkdirSync(resolve(root, 'bench/results'), { recursive: true });
-writeFileSync(
-  resolve(root, 'bench/results/demos.json'),
-  JSON.stringify({ targets: TARGETS, pages: rows, walk, churn }, null, 2) + '\n',
-);
-if (failures.length) {
-  console.log(`\nMissed: ${failures.join('; ')}`);
-  if (options.strict) process.exitCode = 1;
-}
+if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) await main();
