@@ -356,7 +356,14 @@ async function memoryWalk(browser, base, pages) {
       await tab.goto(base + page.path);
       await waitForFirstDraw(tab);
       await settle(tab, 300, 8000);
-      pass.push({ page: page.name, ...(await heap(cdp)), ...(await tab.evaluate(liveContexts)) });
+      pass.push({
+        page: page.name,
+        // The first draw after a navigation in the same tab (warm: the renderer and its GPU
+        // channel are already up), against the cold loads of the first table.
+        firstDrawMs: await tab.evaluate(() => window.__bench.firstDraw),
+        ...(await heap(cdp)),
+        ...(await tab.evaluate(liveContexts)),
+      });
     }
   }
   await context.close();
@@ -464,8 +471,8 @@ function report(rows, walk, churn) {
   if (first.length) {
     lines.push(
       '',
-      '| page | heap pass 1 (MB) | heap pass 2 (MB) | growth | documents 1 → 2 | live contexts 1 / 2 | demo canvases | pass |',
-      '| ---- | ---------------: | ---------------: | -----: | --------------: | ------------------: | ------------: | :--: |',
+      '| page | first draw in the tab 1 / 2 (ms) | heap pass 1 (MB) | heap pass 2 (MB) | growth | documents 1 → 2 | live contexts 1 / 2 | demo canvases | pass |',
+      '| ---- | -------------------------------: | ---------------: | ---------------: | -----: | --------------: | ------------------: | ------------: | :--: |',
     );
     for (let i = 0; i < first.length; i++) {
       const a = first[i],
@@ -474,7 +481,7 @@ function report(rows, walk, churn) {
       const pass = growth <= TARGETS.heapGrowth && a.live === a.onPage && b.live === b.onPage;
       if (!pass) failures.push(`${a.page}: memory walk`);
       lines.push(
-        `| ${a.page} | ${f(a.heap / 2 ** 20, 2)} | ${f(b.heap / 2 ** 20, 2)} | ${(growth * 100).toFixed(1)} % | ${a.documents} → ${b.documents} | ${a.live} / ${b.live} | ${a.onPage} | ${ok(pass)} |`,
+        `| ${a.page} | ${f(a.firstDrawMs, 0)} / ${f(b.firstDrawMs, 0)} | ${f(a.heap / 2 ** 20, 2)} | ${f(b.heap / 2 ** 20, 2)} | ${(growth * 100).toFixed(1)} % | ${a.documents} → ${b.documents} | ${a.live} / ${b.live} | ${a.onPage} | ${ok(pass)} |`,
       );
     }
   }
