@@ -62,7 +62,11 @@ async function startChromium() {
       const exited = new Promise((done) => child.once('exit', done));
       child.kill();
       await exited;
-      rmSync(profile, { recursive: true, force: true });
+      try {
+        rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+      } catch {
+        // Chromium's helper processes can outlive it and keep writing; the OS clears tmp later.
+      }
     },
   };
 }
@@ -116,7 +120,8 @@ function summary(lhr) {
   // Where the main thread's time went, whatever the scores (the tasks over 50 ms make the TBT).
   const longTasks = (lhr.audits['long-tasks']?.details?.items ?? []).slice(0, 8).map(brief);
   const bootup = (lhr.audits['bootup-time']?.details?.items ?? []).slice(0, 6).map(brief);
-  return { scores, failing, metrics, longTasks, bootup, warnings: lhr.runWarnings };
+  const mainThread = (lhr.audits['mainthread-work-breakdown']?.details?.items ?? []).map(brief);
+  return { scores, failing, metrics, longTasks, bootup, mainThread, warnings: lhr.runWarnings };
 }
 
 const server = await preview({ root, logLevel: 'warn', preview: { port, strictPort: false } });

@@ -10,6 +10,17 @@ import { t } from './strings';
 
 export function registerServiceWorker(): void {
   if (!import.meta.env.PROD || !('serviceWorker' in navigator)) return;
+  // The first install fetches and stores the whole lesson (2.4 MB), which holds up the page's own
+  // start if it runs alongside: it waits until the page has loaded and the browser is idle.
+  const start = () =>
+    'requestIdleCallback' in window
+      ? requestIdleCallback(register, { timeout: 5000 })
+      : setTimeout(register, 1000);
+  if (document.readyState === 'complete') start();
+  else addEventListener('load', start, { once: true });
+}
+
+function register(): void {
   const workers = navigator.serviceWorker;
   let reloadAsked = false;
   workers.addEventListener('controllerchange', () => {
