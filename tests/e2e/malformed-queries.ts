@@ -85,6 +85,15 @@ export function malformedQueries(slug: string, keys: SchemaKeys, count: number):
   const queries: string[] = [];
   for (let i = 0; i < count; i++) {
     const parts: string[] = [];
+    // One very long value at most: a request line past 16 KB is refused by the server (431).
+    let long = false;
+    const value = () => {
+      const picked = pick(VALUES);
+      if (picked.length < 1000) return picked;
+      if (long) return '1e999';
+      long = true;
+      return picked;
+    };
     const length = 1 + Math.floor(random() * 6);
     for (let j = 0; j < length; j++) {
       const roll = random();
@@ -94,12 +103,12 @@ export function malformedQueries(slug: string, keys: SchemaKeys, count: number):
           : roll < 0.9
             ? pick(GARBAGE_KEYS)
             : pick(RESERVED);
-      const value = pick(VALUES);
+      const text = value();
       // Some parts have no '=' at all, or two.
       const shape = random();
-      parts.push(shape < 0.08 ? key : shape < 0.14 ? `${key}==${value}` : `${key}=${value}`);
+      parts.push(shape < 0.08 ? key : shape < 0.14 ? `${key}==${text}` : `${key}=${text}`);
       // A repeated key: the same key again, later, with another value.
-      if (random() < 0.15) parts.push(`${key}=${pick(VALUES)}`);
+      if (random() < 0.15) parts.push(`${key}=${value()}`);
     }
     let query = '?';
     parts.forEach((part, index) => {
@@ -109,7 +118,7 @@ export function malformedQueries(slug: string, keys: SchemaKeys, count: number):
     const sure =
       strict.length > 0 && random() < 0.7
         ? `${pick(strict)}=${pick(SURELY_BAD)}`
-        : `${pick(GARBAGE_KEYS.filter((k) => k !== ''))}=${pick(VALUES)}`;
+        : `${pick(GARBAGE_KEYS.filter((k) => k !== ''))}=${value()}`;
     queries.push(`${query}&${sure}`);
   }
   return queries;
