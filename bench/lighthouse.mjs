@@ -129,6 +129,13 @@ const base = server.resolvedUrls?.local[0] ?? `http://localhost:${port}/`;
 const browser = await startChromium();
 const rows = [];
 try {
+  // One unscored run first: the browser's first page also pays for starting its GPU process
+  // (SwiftShader here), a long task of about a second that would land on whichever page came first.
+  await lighthouse(
+    base,
+    { port: debuggingPort, output: 'json', logLevel: 'error', onlyCategories: ['performance'] },
+    desktopConfig,
+  );
   for (const page of pages) {
     const started = Date.now();
     const result = await lighthouse(
