@@ -118,6 +118,13 @@ test.describe('WebGL contexts lost and restored twice', () => {
       const problems = await watch(page);
       await recordContexts(page);
       await open(page, path);
+      if (name === 'exercise') {
+        // The student's view starts once its code has loaded, and a loss within 4 s of a shader
+        // going live is blamed on that shader, which is then set aside (BLAME_MS in
+        // student-view.ts; exercise.spec.ts tests it). This drill is about losses that come later.
+        await expect(page.locator('.exercise-status')).toContainText('Compilou');
+        await page.waitForTimeout(4_100);
+      }
       const count = await page.evaluate(() => {
         const live = ((window as DrillWindow).drillContexts ?? []).filter(
           (gl) => (gl.canvas as HTMLCanvasElement).isConnected && !gl.isContextLost(),

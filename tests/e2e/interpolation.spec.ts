@@ -57,7 +57,7 @@ test.describe('euler-interpolation', () => {
   test('slerp moves a nose perpendicular to its axis along a great circle', async ({ page }) => {
     await open(page, 'euler-interpolation');
     await page.getByRole('button', { name: 'Só guinada' }).click();
-    await expect(page.locator('.slerp-note')).toContainText('um círculo máximo da esfera');
+    await expect(page.locator('.slerp-note')).toContainText('um grande círculo da esfera');
     expect(await data(page, 'slerp', 'origin-plane-distance')).toBeLessThan(1e-6);
     expect(await data(page, 'slerp', 'plane-distance')).toBeLessThan(1e-6);
     // A yaw is a ZYX path too: there both agree; XYZ and ZXZ too (Z is their last or first axis).
