@@ -22,6 +22,9 @@ export interface Scene {
   teardown?(gl: WebGL2RenderingContext): void;
 }
 
+/** SwiftShader's budget: at most 2 device pixels per CSS pixel. */
+export const DEFAULT_MAX_PIXEL_RATIO = 2;
+
 export interface FrameLoopOptions {
   /** The most device pixels per CSS pixel to draw (SwiftShader budget). Default 2. */
   readonly maxPixelRatio?: number;
@@ -39,6 +42,13 @@ export class FrameLoop {
   private visible = true;
   private lost = false;
   private disposed = false;
+  /**
+   * With a ResizeObserver, the first frame waits for its first report (it comes with the next
+   * layout): drawn earlier, from clientWidth/Height, the buffer can be a pixel off the snapped
+   * device-pixel size, and reallocating a buffer already drawn into blocks for about 140 ms on
+   * SwiftShader.
+   */
+  private sized: boolean;
   private readonly maxPixelRatio: number;
   private readonly resizeObserver: ResizeObserver | undefined;
   private readonly intersectionObserver: IntersectionObserver | undefined;
@@ -52,13 +62,15 @@ export class FrameLoop {
     private readonly scene: Scene,
     options: FrameLoopOptions = {},
   ) {
-    this.maxPixelRatio = options.maxPixelRatio ?? 2;
+    this.maxPixelRatio = options.maxPixelRatio ?? DEFAULT_MAX_PIXEL_RATIO;
+    this.sized = typeof ResizeObserver === 'undefined';
     canvas.addEventListener('webglcontextlost', this.onLost);
     canvas.addEventListener('webglcontextrestored', this.onRestored);
     if (typeof ResizeObserver !== 'undefined') {
       this.resizeObserver = new ResizeObserver((entries) => {
         const box = entries[entries.length - 1]?.devicePixelContentBoxSize?.[0];
         this.devicePixels = box ? { width: box.inlineSize, height: box.blockSize } : null;
+        this.sized = true;
         this.requestRender();
       });
       try {
@@ -72,7 +84,7 @@ export class FrameLoop {
         const entry = entries[entries.length - 1];
         if (!entry) return;
         this.visible = entry.isIntersecting;
-        if (this.visible && this.pending) this.schedule();
+        if (this.visible && this.pending && this.sized) this.schedule();
       });
       this.intersectionObserver.observe(canvas);
     }
@@ -96,7 +108,7 @@ export class FrameLoop {
   requestRender(): void {
     if (this.disposed) return;
     this.pending = true;
-    if (this.visible && !this.lost) this.schedule();
+    if (this.visible && !this.lost && this.sized) this.schedule();
   }
 
   /** Stops drawing, removes every listener and observer, and frees the scene's GL objects. */
@@ -130,21 +142,7 @@ export class FrameLoop {
 
   /** Matches the drawing buffer to the canvas's displayed size in device pixels. */
   private resize(): void {
-    const dpr = window.devicePixelRatio || 1;
-    const ratio = Math.min(dpr, this.maxPixelRatio);
-    // Exact device pixels when the browser reports them (sharp at fractional ratios), scaled down
-    // to the cap; otherwise the CSS size times the ratio.
-    const cssWidth = this.canvas.clientWidth,
-      cssHeight = this.canvas.clientHeight;
-    // Trust the reported device pixels only when they agree with CSS size × ratio (emulated ratios
-    // in test browsers do not always reach them).
-    const reported = this.devicePixels;
-    const exact = reported && Math.abs(reported.width - cssWidth * dpr) <= 1 ? reported : null;
-    const width = Math.max(1, Math.round(exact ? (exact.width * ratio) / dpr : cssWidth * ratio));
-    const height = Math.max(
-      1,
-      Math.round(exact ? (exact.height * ratio) / dpr : cssHeight * ratio),
-    );
+    const { width, height } = drawingBufferSize(this.canvas, this.maxPixelRatio, this.devicePixels);
     if (this.canvas.width !== width || this.canvas.height !== height) {
       this.canvas.width = width;
       this.canvas.height = height;
@@ -178,5 +176,29 @@ export class FrameLoop {
     this.scene.setup(this.gl);
     this.lost = false;
     this.requestRender();
+  };
+}
+
+/**
+ * The drawing-buffer size for the canvas's displayed size: its exact device pixels when the browser
+ * reports them (sharp at fractional ratios), scaled down to the cap; otherwise the CSS size times
+ * the ratio.
+ */
+export function drawingBufferSize(
+  canvas: HTMLCanvasElement,
+  maxPixelRatio = DEFAULT_MAX_PIXEL_RATIO,
+  devicePixels: { readonly width: number; readonly height: number } | null = null,
+): { width: number; height: number } {
+  const dpr = window.devicePixelRatio || 1;
+  const ratio = Math.min(dpr, maxPixelRatio);
+  const cssWidth = canvas.clientWidth,
+    cssHeight = canvas.clientHeight;
+  // Trust the reported device pixels only when they agree with CSS size × ratio (emulated ratios
+  // in test browsers do not always reach them).
+  const exact =
+    devicePixels && Math.abs(devicePixels.width - cssWidth * dpr) <= 1 ? devicePixels : null;
+  return {
+    width: Math.max(1, Math.round(exact ? (exact.width * ratio) / dpr : cssWidth * ratio)),
+    height: Math.max(1, Math.round(exact ? (exact.height * ratio) / dpr : cssHeight * ratio)),
   };
 }

@@ -163,6 +163,74 @@ test.describe('the WebGL layer', () => {
     await context.close();
   });
 
+  for (const deviceScaleFactor of [1, 1.5]) {
+    test(`on a slide, makes the drawing buffer once, at the size its first frame draws (DPR ${deviceScaleFactor})`, async ({
+      browser,
+    }) => {
+      // Reallocating a drawing buffer costs 50–180 ms of blocked main thread on SwiftShader.
+      const context = await browser.newContext({
+        deviceScaleFactor,
+        viewport: { width: 1111, height: 777 },
+      });
+      const page = await context.newPage();
+      await page.addInitScript(() => {
+        const log: { made: boolean; resized: number; drawn: number } = {
+          made: false,
+          resized: 0,
+          drawn: 0,
+        };
+        (window as unknown as { bufferLog: typeof log }).bufferLog = log;
+        const proto = HTMLCanvasElement.prototype;
+        for (const property of ['width', 'height'] as const) {
+          const own = Object.getOwnPropertyDescriptor(proto, property)!;
+          Object.defineProperty(proto, property, {
+            ...own,
+            set(this: HTMLCanvasElement, value: number) {
+              if (this.dataset.hasContext && own.get!.call(this) !== value) log.resized++;
+              own.set!.call(this, value);
+            },
+          });
+        }
+        const getContext = proto.getContext;
+        proto.getContext = function (
+          this: HTMLCanvasElement,
+          ...args: Parameters<typeof getContext>
+        ) {
+          const gl = getContext.apply(this, args);
+          if (gl && args[0] === 'webgl2') {
+            this.dataset.hasContext = '1';
+            log.made = true;
+          }
+          return gl;
+        } as typeof getContext;
+        for (const name of ['drawArrays', 'drawElements'] as const) {
+          const draw = WebGL2RenderingContext.prototype[name] as (...a: unknown[]) => void;
+          (WebGL2RenderingContext.prototype as unknown as Record<string, unknown>)[name] =
+            function (this: WebGL2RenderingContext, ...a: unknown[]) {
+              log.drawn++;
+              draw.apply(this, a);
+            };
+        }
+      });
+      for (const slide of ['rotations', 'quaternion-product', 'matrix-representation']) {
+        await page.goto(`./slides/${slide}/`);
+        const log = () =>
+          page.evaluate(
+            () =>
+              (
+                window as unknown as {
+                  bufferLog: { made: boolean; resized: number; drawn: number };
+                }
+              ).bufferLog,
+          );
+        await expect.poll(async () => (await log()).drawn, slide).toBeGreaterThan(0);
+        await page.waitForTimeout(300);
+        expect(await log(), slide).toMatchObject({ made: true, resized: 0 });
+      }
+      await context.close();
+    });
+  }
+
   test('a shader with a syntax error gives an error naming the shader and the line', async ({
     page,
   }) => {
