@@ -1,5 +1,5 @@
 import { defineConfig } from '@playwright/test';
-import { CHROMIUM_FLAGS, findChromium } from './tests/e2e/browser';
+import { CHROMIUM_FLAGS, findChromium } from './tests/e2e/browser.mjs';
 
 const browser = findChromium();
 /** E2E_PORT lets two checkouts run their end-to-end tests side by side. */

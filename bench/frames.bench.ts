@@ -12,7 +12,7 @@ import { resolve } from 'node:path';
 import { chromium } from '@playwright/test';
 import { build, preview } from 'vite';
 import { bench } from 'vitest';
-import { CHROMIUM_FLAGS, findChromium } from '../tests/e2e/browser';
+import { CHROMIUM_FLAGS, findChromium } from '../tests/e2e/browser.mjs';
 
 const root = resolve(import.meta.dirname, '..');
 await build({ root, mode: 'test', logLevel: 'warn' });

@@ -1,6 +1,8 @@
 /**
- * Finds the Chromium the end-to-end tests run in: `$CHROME_PATH`, then Debian's `/usr/bin/chromium`,
- * then the browser of a normal Playwright install. Stops with instructions when there is none.
+ * Finds the Chromium the end-to-end tests and the page benches run in: `$CHROME_PATH`, then
+ * Debian's `/usr/bin/chromium`, then the browser of a normal Playwright install. Stops with
+ * instructions when there is none. Plain JavaScript (types in browser.d.mts), so that the plain
+ * Node scripts of bench/ launch the same browser with the same flags as playwright.config.ts.
  */
 import { existsSync } from 'node:fs';
 import { chromium } from '@playwright/test';
@@ -15,13 +17,7 @@ export const CHROMIUM_FLAGS = [
   '--no-first-run',
 ];
 
-export interface FoundBrowser {
-  /** undefined means Playwright's own browser. */
-  readonly executablePath: string | undefined;
-  readonly source: string;
-}
-
-export function findChromium(env: NodeJS.ProcessEnv = process.env): FoundBrowser {
+export function findChromium(env = process.env) {
   const fromEnv = env.CHROME_PATH;
   if (fromEnv) {
     if (!existsSync(fromEnv)) {
@@ -32,7 +28,7 @@ export function findChromium(env: NodeJS.ProcessEnv = process.env): FoundBrowser
   if (existsSync('/usr/bin/chromium')) {
     return { executablePath: '/usr/bin/chromium', source: '/usr/bin/chromium' };
   }
-  let bundled: string;
+  let bundled;
   try {
     bundled = chromium.executablePath();
   } catch {
