@@ -9,6 +9,7 @@
  *   npm run bench:lighthouse                       # every page: about half a minute each
  *   node bench/lighthouse.mjs --only rotations,arcball,title
  *   node bench/lighthouse.mjs --strict             # exit code 1 when a page misses a target
+ *   node bench/lighthouse.mjs --runs 3             # each page 3 times, the median run kept
  *
  * One browser serves every run: it is started with a remote-debugging port, and Lighthouse opens
  * a fresh tab per page through it (what its CLI does per run, without a browser start each time).
@@ -32,6 +33,12 @@ export const TARGETS = { performance: 95, accessibility: 100, 'best-practices': 
 const CATEGORIES = ['performance', 'accessibility', 'best-practices', 'seo'];
 
 const pages = options.pick([{ name: 'title', path: '' }, ...demoPages()]);
+/**
+ * Runs per page (`--runs N`, default 1). On a shared machine one page's performance score moves by
+ * up to 25 points from run to run; Lighthouse's own advice is the median of several runs.
+ */
+const at = process.argv.indexOf('--runs');
+const runs = at >= 0 ? Math.max(1, Math.floor(Number(process.argv[at + 1])) || 1) : 1;
 
 /** Chromium with a debugging port, as Lighthouse's own launcher starts it; resolves once it listens. */
 async function startChromium() {
@@ -138,16 +145,26 @@ try {
   );
   for (const page of pages) {
     const started = Date.now();
-    const result = await lighthouse(
-      base + page.path,
-      { port: debuggingPort, output: 'json', logLevel: 'error', onlyCategories: CATEGORIES },
-      desktopConfig,
-    );
-    if (!result) throw new Error(`Lighthouse gave no result for ${page.name}`);
-    const row = { page: page.name, url: base + page.path, ...summary(result.lhr) };
+    const results = [];
+    for (let run = 0; run < runs; run++) {
+      const result = await lighthouse(
+        base + page.path,
+        { port: debuggingPort, output: 'json', logLevel: 'error', onlyCategories: CATEGORIES },
+        desktopConfig,
+      );
+      if (!result) throw new Error(`Lighthouse gave no result for ${page.name}`);
+      results.push(summary(result.lhr));
+    }
+    // The run with the median performance score stands for the page; every run's score is kept.
+    const ranked = [...results].sort((a, b) => a.scores.performance - b.scores.performance);
+    const median = ranked[Math.floor((ranked.length - 1) / 2)];
+    const performanceRuns = results.map((r) => r.scores.performance);
+    const row = { page: page.name, url: base + page.path, performanceRuns, ...median };
     rows.push(row);
     process.stderr.write(
-      `${page.name}: ${CATEGORIES.map((c) => row.scores[c]).join(' / ')} (${((Date.now() - started) / 1000).toFixed(0)} s)\n`,
+      `${page.name}: ${CATEGORIES.map((c) => row.scores[c]).join(' / ')}` +
+        `${runs > 1 ? ` (performance runs ${performanceRuns.join(', ')})` : ''}` +
+        ` (${((Date.now() - started) / 1000).toFixed(0)} s)\n`,
     );
   }
 } finally {
@@ -156,7 +173,7 @@ try {
 }
 
 const lines = [
-  '| page | performance | accessibility | best practices | SEO | LCP (ms) | TBT (ms) | CLS | pass |',
+  `| page | performance${runs > 1 ? ` (median of ${runs}; runs)` : ''} | accessibility | best practices | SEO | LCP (ms) | TBT (ms) | CLS | pass |`,
   '| ---- | ----------: | ------------: | -------------: | --: | -------: | -------: | --: | :--: |',
 ];
 const missed = [];
@@ -165,7 +182,7 @@ for (const row of rows) {
   if (short.length) missed.push(row.page);
   const m = row.metrics;
   lines.push(
-    `| ${row.page} | ${row.scores.performance} | ${row.scores.accessibility} | ${row.scores['best-practices']} | ${row.scores.seo} | ` +
+    `| ${row.page} | ${row.scores.performance}${runs > 1 ? ` (${row.performanceRuns.join(', ')})` : ''} | ${row.scores.accessibility} | ${row.scores['best-practices']} | ${row.scores.seo} | ` +
       `${Math.round(m['largest-contentful-paint'] ?? 0)} | ${Math.round(m['total-blocking-time'] ?? 0)} | ` +
       `${(m['cumulative-layout-shift'] ?? 0).toFixed(3)} | ${short.length ? `**${short.map(([id]) => id).join(', ')}**` : 'yes'} |`,
   );
@@ -188,7 +205,7 @@ if (audits.size) {
 mkdirSync(resolve(root, 'bench/results'), { recursive: true });
 writeFileSync(
   resolve(root, 'bench/results/lighthouse.json'),
-  JSON.stringify({ targets: TARGETS, pages: rows }, null, 2) + '\n',
+  JSON.stringify({ targets: TARGETS, runs, pages: rows }, null, 2) + '\n',
 );
 if (missed.length) {
   console.log(`\nMissed: ${missed.join(', ')}`);

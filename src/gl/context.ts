@@ -1,7 +1,7 @@
 /**
  * Getting a WebGL2 context, or telling the person why there is none, where the demo would be.
  */
-import { drawingBufferSize } from './frame';
+import { drawingBufferSize, snappedDevicePixels } from './frame';
 
 export interface ContextOptions {
   /**
@@ -31,7 +31,7 @@ export function createContext(
   if (typeof HTMLCanvasElement !== 'undefined' && canvas instanceof HTMLCanvasElement) {
     // The drawing buffer is made at the size the first frame will want: resizing it once made
     // blocks the main thread for 50–180 ms on SwiftShader (the GPU process reallocates and waits).
-    const devicePixels = snappedContentBox(canvas);
+    const devicePixels = snappedDevicePixels(canvas);
     if (devicePixels) {
       const { width, height } = drawingBufferSize(canvas, undefined, devicePixels);
       canvas.width = width;
@@ -43,26 +43,6 @@ export function createContext(
   } catch {
     return null;
   }
-}
-
-/**
- * The canvas's content box in device pixels, snapped as the browser snaps it (what a
- * ResizeObserver's devicePixelContentBoxSize will report), or null when it is not laid out.
- */
-function snappedContentBox(canvas: HTMLCanvasElement): { width: number; height: number } | null {
-  if (canvas.clientWidth === 0 || canvas.clientHeight === 0) return null;
-  const rect = canvas.getBoundingClientRect();
-  const style = getComputedStyle(canvas);
-  const px = (value: string) => parseFloat(value) || 0;
-  const dpr = window.devicePixelRatio || 1;
-  const left = rect.left + px(style.borderLeftWidth) + px(style.paddingLeft);
-  const right = rect.right - px(style.borderRightWidth) - px(style.paddingRight);
-  const top = rect.top + px(style.borderTopWidth) + px(style.paddingTop);
-  const bottom = rect.bottom - px(style.borderBottomWidth) - px(style.paddingBottom);
-  return {
-    width: Math.round(right * dpr) - Math.round(left * dpr),
-    height: Math.round(bottom * dpr) - Math.round(top * dpr),
-  };
 }
 
 let software: boolean | undefined;

@@ -43,10 +43,10 @@ export class FrameLoop {
   private lost = false;
   private disposed = false;
   /**
-   * With a ResizeObserver, the first frame waits for its first report (it comes with the next
-   * layout): drawn earlier, from clientWidth/Height, the buffer can be a pixel off the snapped
-   * device-pixel size, and reallocating a buffer already drawn into blocks for about 140 ms on
-   * SwiftShader.
+   * Whether the canvas's device-pixel size is known. When it cannot be worked out at the start (not
+   * laid out yet), the first frame waits for the ResizeObserver's first report: drawn from
+   * clientWidth/Height, the buffer can be a pixel off the snapped size, and reallocating a buffer
+   * already drawn into blocks for 50–180 ms on SwiftShader.
    */
   private sized: boolean;
   private readonly maxPixelRatio: number;
@@ -63,7 +63,9 @@ export class FrameLoop {
     options: FrameLoopOptions = {},
   ) {
     this.maxPixelRatio = options.maxPixelRatio ?? DEFAULT_MAX_PIXEL_RATIO;
-    this.sized = typeof ResizeObserver === 'undefined';
+    // Known now, the first frame can come with the page's first paint instead of a frame later.
+    this.devicePixels = snappedDevicePixels(canvas);
+    this.sized = this.devicePixels !== null || typeof ResizeObserver === 'undefined';
     canvas.addEventListener('webglcontextlost', this.onLost);
     canvas.addEventListener('webglcontextrestored', this.onRestored);
     if (typeof ResizeObserver !== 'undefined') {
@@ -200,5 +202,28 @@ export function drawingBufferSize(
   return {
     width: Math.max(1, Math.round(exact ? (exact.width * ratio) / dpr : cssWidth * ratio)),
     height: Math.max(1, Math.round(exact ? (exact.height * ratio) / dpr : cssHeight * ratio)),
+  };
+}
+
+/**
+ * The canvas's content box in device pixels, snapped as the browser snaps it (what a
+ * ResizeObserver's devicePixelContentBoxSize reports), or null when it is not laid out.
+ */
+export function snappedDevicePixels(
+  canvas: HTMLCanvasElement,
+): { width: number; height: number } | null {
+  if (typeof getComputedStyle !== 'function' || canvas.clientWidth === 0) return null;
+  if (canvas.clientHeight === 0) return null;
+  const rect = canvas.getBoundingClientRect();
+  const style = getComputedStyle(canvas);
+  const px = (value: string) => parseFloat(value) || 0;
+  const dpr = window.devicePixelRatio || 1;
+  const left = rect.left + px(style.borderLeftWidth) + px(style.paddingLeft);
+  const right = rect.right - px(style.borderRightWidth) - px(style.paddingRight);
+  const top = rect.top + px(style.borderTopWidth) + px(style.paddingTop);
+  const bottom = rect.bottom - px(style.borderBottomWidth) - px(style.paddingBottom);
+  return {
+    width: Math.round(right * dpr) - Math.round(left * dpr),
+    height: Math.round(bottom * dpr) - Math.round(top * dpr),
   };
 }

@@ -183,8 +183,12 @@ function createExerciseDemo(context: DemoContext) {
         renderer.draw(meshes.axes);
         renderer.begin(viewProjection);
         renderer.draw(meshes[values.model], unitRotation, [0, 0, 0], SCALE[values.model]);
-        mat4.copy(studentViewProjection, viewProjection);
-        student?.requestRender();
+        // The student's view follows the camera; a frame of the reference alone (a resize, a
+        // label) leaves it as it is.
+        if (!mat4.exactEquals(studentViewProjection, viewProjection)) {
+          mat4.copy(studentViewProjection, viewProjection);
+          student?.requestRender();
+        }
       },
       teardown() {
         renderer?.dispose();
