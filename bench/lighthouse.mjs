@@ -37,8 +37,7 @@ const pages = options.pick([{ name: 'title', path: '' }, ...demoPages()]);
  * Runs per page (`--runs N`, default 1). On a shared machine one page's performance score moves by
  * up to 25 points from run to run; Lighthouse's own advice is the median of several runs.
  */
-const at = process.argv.indexOf('--runs');
-const runs = at >= 0 ? Math.max(1, Math.floor(Number(process.argv[at + 1])) || 1) : 1;
+const runs = Math.max(1, Math.floor(Number(options.value('--runs') ?? 1)) || 1);
 
 /** Chromium with a debugging port, as Lighthouse's own launcher starts it; resolves once it listens. */
 async function startChromium() {

@@ -15,13 +15,22 @@ export function demoPages() {
   ];
 }
 
-/** `--strict` (exit code 1 on a missed target) and `--only a,b` (those pages only) from argv. */
+/**
+ * `--strict` (exit code 1 on a missed target), `--only a,b` (those pages only) and any other flag,
+ * with or without a value (`--runs 3`), from argv.
+ */
 export function benchOptions(argv = process.argv.slice(2)) {
-  const at = argv.indexOf('--only');
-  const only = at >= 0 ? new Set((argv[at + 1] ?? '').split(',').filter(Boolean)) : null;
+  /** The word after `flag`, or undefined when the flag is absent. */
+  const value = (flag) => {
+    const at = argv.indexOf(flag);
+    return at >= 0 ? (argv[at + 1] ?? '') : undefined;
+  };
+  const listed = value('--only');
+  const only = listed === undefined ? null : new Set(listed.split(',').filter(Boolean));
   return {
     strict: argv.includes('--strict'),
     has: (flag) => argv.includes(flag),
+    value,
     pick: (pages) => pages.filter((page) => !only || only.has(page.name)),
   };
 }
