@@ -109,8 +109,14 @@ export interface ProjectedArc {
   readonly cuts: [number, number, number][];
 }
 
-/** Samples of a drawn arc at most this far apart in 4D (1.5°). */
-export const ARC_STEP = (1.5 * Math.PI) / 180;
+/**
+ * Samples of a drawn arc at most this far apart in 4D (3°). Inside the clipping ball of radius 2
+ * the projection stretches a step by at most (1 + 2²)/2 = 2.5, and a projected great circle has a
+ * radius of at least 1, so a chord strays from the circle by under 0.003 units: a third of a pixel
+ * at the slide's scale. Finer steps only add triangles (1.5° cost the hyperspheres slide 1.5k
+ * triangles and about 1 ms a frame on SwiftShader).
+ */
+export const ARC_STEP = (3 * Math.PI) / 180;
 
 /**
  * The great arc c(s), s from `from` to `to` (radians, either order), projected stereographically

@@ -81,7 +81,11 @@ const PLANE_SCALE = 0.72;
 const NOSE_TIP = 1.2;
 const GHOST_SCALE = 0.2;
 const GHOST_AT = RADIUS + 0.38;
-const PATH_SAMPLES = 241;
+/**
+ * Points along each nose path: a 5-sided tube of 120 segments, 1200 triangles a path (241 points
+ * drew 2400 each for no visible gain, even at twice the pixels).
+ */
+const PATH_SAMPLES = 121;
 const PLOT_SAMPLES = 400;
 /** Turn of a button press on the selected key. */
 const TURN_STEP = deg(15);
