@@ -108,21 +108,31 @@ export function drawWithStudent(
   }
 }
 
+/** How often a grading run's fence is polled (ms), and how long before the read just waits. */
+const POLL_MS = 4;
+const POLL_LIMIT_MS = 3000;
+
 /**
  * Runs the shader on every case: u_rotation = q, a_position = v, the camera the identity, no
- * translation, scale 1, so gl_Position should be (q v q⁻¹, 1). Returns gl_Position per case.
+ * translation, scale 1, so gl_Position should be (q v q⁻¹, 1). Resolves to gl_Position per case,
+ * or to null when the context was lost before the outputs could be read.
+ *
+ * The draws are sent at once; the outputs are read back once a fence says the GPU is done with
+ * them, polled from timers. Reading straight after the draws (getBufferSubData) blocked the main
+ * thread, and so the editor's typing, for 40–70 ms per check on SwiftShader.
  */
-export function runCases(
+export async function runCases(
   gl: WebGL2RenderingContext,
   shader: StudentProgram,
   cases: readonly GradeCase[],
-): number[][] {
+): Promise<number[][] | null> {
   const u = (name: string) => shader.uniforms.get(name) ?? null;
   const vao = gl.createVertexArray();
   const positions = gl.createBuffer();
   const output = gl.createBuffer();
   const feedback = gl.createTransformFeedback();
   const got = new Float32Array(cases.length * 4).fill(NaN);
+  let fence: WebGLSync | null = null;
   try {
     gl.bindVertexArray(vao);
     gl.bindBuffer(gl.ARRAY_BUFFER, positions);
@@ -152,15 +162,36 @@ export function runCases(
     gl.disable(gl.RASTERIZER_DISCARD);
     gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
     gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
+    gl.bindVertexArray(null);
+    fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
+    if (!(await fenceDone(gl, fence))) return null;
     gl.bindBuffer(gl.COPY_READ_BUFFER, output);
     gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, got);
     gl.bindBuffer(gl.COPY_READ_BUFFER, null);
   } finally {
     gl.bindVertexArray(null);
+    gl.deleteSync(fence);
     gl.deleteVertexArray(vao);
     gl.deleteBuffer(positions);
     gl.deleteBuffer(output);
     gl.deleteTransformFeedback(feedback);
   }
   return cases.map((_, i) => Array.from(got.subarray(i * 4, i * 4 + 4)));
+}
+
+/**
+ * Waits, without blocking, until the GPU has passed `fence`: true then (or when the fence cannot
+ * tell, or after POLL_LIMIT_MS, where reading simply waits), false when the context was lost.
+ * WebGL updates a fence's status only between tasks, hence the timers.
+ */
+async function fenceDone(gl: WebGL2RenderingContext, fence: WebGLSync | null): Promise<boolean> {
+  const start = performance.now();
+  for (;;) {
+    if (gl.isContextLost()) return false;
+    if (!fence || performance.now() - start > POLL_LIMIT_MS) return true;
+    const status = gl.clientWaitSync(fence, 0, 0);
+    if (status !== gl.TIMEOUT_EXPIRED) return true;
+    await new Promise((done) => setTimeout(done, POLL_MS));
+  }
 }

@@ -464,6 +464,10 @@ function createExerciseDemo(context: DemoContext) {
   let statusText: Bilingual = { pt: 'Carregando o editor…', en: 'Loading the editor…' };
   let grade: Grade | null = null;
   let gradeOutputs: number[][] = [];
+  /** Counts checks: a grade that comes back after a newer check is dropped. */
+  let gradeTurn = 0;
+  /** A grade is on its way: the box keeps the last one until it comes. */
+  let grading = false;
   let gradeNote: Bilingual | null = null;
   let kit: Workbench | null = null;
   let cases: readonly GradeCase[] = [];
@@ -491,6 +495,9 @@ function createExerciseDemo(context: DemoContext) {
     if (!kit || !student) return;
     const text = source;
     const checked = kit.checkSource(text);
+    gradeTurn++;
+    grading = false;
+    gradeBox.removeAttribute('aria-busy');
     grade = null;
     gradeNote = null;
     if (checked.problems.length > 0) {
@@ -538,12 +545,27 @@ function createExerciseDemo(context: DemoContext) {
           pt: `Compilou (${version}) e está na tela.`,
           en: `Compiled (${version}) and on screen.`,
         };
-        const outputs = student.grade(cases);
-        grade = outputs ? kit.diagnose(cases, outputs) : null;
-        gradeOutputs = outputs ?? [];
+        void gradeLive(kit, student, gradeTurn);
       }
     }
     renderWork();
+  }
+
+  /**
+   * Grades the shader just made live. The outputs come back a few frames later; until then the
+   * grade box keeps what it showed (marked busy, so a screen reader waits for the new verdict),
+   * and a newer check makes this one's result stale.
+   */
+  async function gradeLive(bench: Workbench, view: StudentView, turn: number): Promise<void> {
+    grading = true;
+    gradeBox.setAttribute('aria-busy', 'true');
+    const outputs = await view.grade(cases).catch(() => null);
+    if (turn !== gradeTurn || disposed) return;
+    grading = false;
+    gradeBox.removeAttribute('aria-busy');
+    grade = outputs ? bench.diagnose(cases, outputs) : null;
+    gradeOutputs = outputs ?? [];
+    renderGrade();
   }
 
   function renderWork(): void {
@@ -559,7 +581,8 @@ function createExerciseDemo(context: DemoContext) {
     );
     status.classList.toggle('bad', problems.length > 0);
     renderStudentState();
-    renderGrade();
+    // While a grade is on its way the box keeps the last one (no flash of "not graded").
+    if (!grading) renderGrade();
   }
 
   function renderStudentState(): void {

@@ -120,8 +120,11 @@ export class StudentView {
     return result;
   }
 
-  /** gl_Position of the live shader for each case, or null when there is none to run. */
-  grade(cases: readonly GradeCase[]): number[][] | null {
+  /**
+   * gl_Position of the live shader for each case, or null when there is none to run (or the
+   * context was lost before the outputs came back).
+   */
+  async grade(cases: readonly GradeCase[]): Promise<number[][] | null> {
     const gl = this.gl;
     if (!gl || !this.shader || gl.isContextLost()) return null;
     return runCases(gl, this.shader, cases);
