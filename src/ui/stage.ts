@@ -65,10 +65,6 @@ export interface StageOptions {
   readonly hint?: Bilingual;
 }
 
-/**
- * Puts a canvas in `host` and runs `scene` in it. Without WebGL2 the canvas is replaced by a clear
- * message and null is returned.
- */
 /** Labels X, Y, Z at the tips of axis arrows of the given length, placed at `origin`. */
 export function axisLabels(length: number, origin: ReadonlyVec3 = [0, 0, 0]): StageLabel[] {
   const reach = length * 1.12;
@@ -83,11 +79,10 @@ export function axisLabels(length: number, origin: ReadonlyVec3 = [0, 0, 0]): St
   }));
 }
 
-export interface StageOptions {
-  /** The hint under the canvas, when dragging does more than orbit the camera. */
-  readonly hint?: Bilingual;
-}
-
+/**
+ * Puts a canvas in `host` and runs `scene` in it. Without WebGL2 the canvas is replaced by a clear
+ * message and null is returned.
+ */
 export function createStage(
   host: HTMLElement,
   label: Bilingual,
