@@ -39,6 +39,11 @@ function generation(gl: WebGL2RenderingContext): { count: number } {
   return counter;
 }
 
+/** How many times `gl` has been lost so far: objects made before a loss must not be used after. */
+export function contextGeneration(gl: WebGL2RenderingContext): number {
+  return generation(gl).count;
+}
+
 /** A mesh on the GPU: its vertex array, how to draw it, and how to free it. */
 export interface GpuMesh {
   readonly vao: WebGLVertexArrayObject;

@@ -8,7 +8,7 @@
 import type { ReadonlyMat4, ReadonlyQuat, ReadonlyVec3 } from 'gl-matrix';
 import shade100 from '../../../shaders/shade-100.frag?raw';
 import shade300 from '../../../shaders/shade.frag?raw';
-import { ATTRIBUTES, type GpuMesh } from '../../gl/buffers';
+import { ATTRIBUTES, contextGeneration, type GpuMesh } from '../../gl/buffers';
 import { createProgram, ShaderError, uniformLocations } from '../../gl/program';
 import type { Bilingual } from '../../ui/bilingual';
 import type { GradeCase } from './diagnosis';
@@ -132,6 +132,10 @@ export async function runCases(
   const output = gl.createBuffer();
   const feedback = gl.createTransformFeedback();
   const got = new Float32Array(cases.length * 4).fill(NaN);
+  // A loss (even one already restored) while waiting kills these objects: skip the read and the
+  // deletes then, which would only make the browser warn.
+  const born = contextGeneration(gl);
+  const alive = () => !gl.isContextLost() && contextGeneration(gl) === born;
   let fence: WebGLSync | null = null;
   try {
     gl.bindVertexArray(vao);
@@ -165,32 +169,42 @@ export async function runCases(
     gl.bindVertexArray(null);
     fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
     gl.flush();
-    if (!(await fenceDone(gl, fence))) return null;
+    if (!(await fenceDone(gl, fence, alive))) return null;
     gl.bindBuffer(gl.COPY_READ_BUFFER, output);
     gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, got);
     gl.bindBuffer(gl.COPY_READ_BUFFER, null);
   } finally {
-    gl.bindVertexArray(null);
-    gl.deleteSync(fence);
-    gl.deleteVertexArray(vao);
-    gl.deleteBuffer(positions);
-    gl.deleteBuffer(output);
-    gl.deleteTransformFeedback(feedback);
+    if (alive()) {
+      gl.disable(gl.RASTERIZER_DISCARD);
+      gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
+      gl.bindVertexArray(null);
+      gl.deleteSync(fence);
+      gl.deleteVertexArray(vao);
+      gl.deleteBuffer(positions);
+      gl.deleteBuffer(output);
+      gl.deleteTransformFeedback(feedback);
+    }
   }
   return cases.map((_, i) => Array.from(got.subarray(i * 4, i * 4 + 4)));
 }
 
 /**
- * Waits, without blocking, until the GPU has passed `fence`: true then (or when the fence cannot
- * tell, or after POLL_LIMIT_MS, where reading simply waits), false when the context was lost.
- * WebGL updates a fence's status only between tasks, hence the timers.
+ * Waits, without blocking, until the GPU has passed `fence`: true then (or when there is no fence,
+ * or after POLL_LIMIT_MS, where reading simply waits), false when the context was lost meanwhile
+ * (`alive` says no) or the fence failed. WebGL updates a fence's status only between tasks, hence
+ * the timers.
  */
-async function fenceDone(gl: WebGL2RenderingContext, fence: WebGLSync | null): Promise<boolean> {
+async function fenceDone(
+  gl: WebGL2RenderingContext,
+  fence: WebGLSync | null,
+  alive: () => boolean,
+): Promise<boolean> {
   const start = performance.now();
   for (;;) {
-    if (gl.isContextLost()) return false;
+    if (!alive()) return false;
     if (!fence || performance.now() - start > POLL_LIMIT_MS) return true;
     const status = gl.clientWaitSync(fence, 0, 0);
+    if (status === gl.WAIT_FAILED) return false;
     if (status !== gl.TIMEOUT_EXPIRED) return true;
     await new Promise((done) => setTimeout(done, POLL_MS));
   }

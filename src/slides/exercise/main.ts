@@ -43,6 +43,8 @@ const STORAGE_KEY = 'lesson.exercise.source';
 const BACKUP_KEY = 'lesson.exercise.before-link';
 /** Wait this long after the last keystroke before compiling. */
 const DEBOUNCE_MS = 350;
+/** A grade not back after this long (ms) shows "Grading…" instead of the last verdict. */
+const SLOW_GRADE_MS = 300;
 const MODELS = ['airplane', 'cube'] as const;
 
 /** The shader in the link: base64url of its deflate-raw bytes (share.ts); '' for none. */
@@ -559,12 +561,26 @@ function createExerciseDemo(context: DemoContext) {
   async function gradeLive(bench: Workbench, view: StudentView, turn: number): Promise<void> {
     grading = true;
     gradeBox.setAttribute('aria-busy', 'true');
+    // Usually the outputs are back within a few frames; when they are slow (a background tab's
+    // timers, a busy GPU), the box stops showing the previous shader's verdict.
+    const slow = window.setTimeout(() => {
+      if (turn !== gradeTurn || !grading) return;
+      gradeNote = { pt: 'Avaliando…', en: 'Grading…' };
+      renderGrade();
+    }, SLOW_GRADE_MS);
     const outputs = await view.grade(cases).catch(() => null);
+    window.clearTimeout(slow);
     if (turn !== gradeTurn || disposed) return;
     grading = false;
     gradeBox.removeAttribute('aria-busy');
-    grade = outputs ? bench.diagnose(cases, outputs) : null;
-    gradeOutputs = outputs ?? [];
+    try {
+      grade = outputs ? bench.diagnose(cases, outputs) : null;
+      gradeOutputs = outputs ?? [];
+      gradeNote = null;
+    } catch {
+      grade = null;
+      gradeNote = { pt: 'Não avaliado.', en: 'Not graded.' };
+    }
     renderGrade();
   }
 
