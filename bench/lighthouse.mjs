@@ -10,6 +10,7 @@
  *   node bench/lighthouse.mjs --only rotations,arcball,title
  *   node bench/lighthouse.mjs --strict             # exit code 1 when a page misses a target
  *   node bench/lighthouse.mjs --runs 3             # each page 3 times, the median run kept
+ *   node bench/lighthouse.mjs --paths offthread/main/,offthread/worker/   # any paths of dist/
  *
  * One browser serves every run: it is started with a remote-debugging port, and Lighthouse opens
  * a fresh tab per page through it (what its CLI does per run, without a browser start each time).
@@ -32,7 +33,11 @@ const debuggingPort = port + 1;
 export const TARGETS = { performance: 95, accessibility: 100, 'best-practices': 95 };
 const CATEGORIES = ['performance', 'accessibility', 'best-practices', 'seo'];
 
-const pages = options.pick([{ name: 'title', path: '' }, ...demoPages()]);
+/** `--paths a/,b/`: those paths of dist/ instead of the site's pages (bench/offthread.mjs uses it). */
+const paths = options.value('--paths')?.split(',').filter(Boolean);
+const pages = paths
+  ? paths.map((path) => ({ name: path, path }))
+  : options.pick([{ name: 'title', path: '' }, ...demoPages()]);
 /**
  * Runs per page (`--runs N`, default 1). On a shared machine one page's performance score moves by
  * up to 25 points from run to run; Lighthouse's own advice is the median of several runs.
@@ -203,7 +208,7 @@ if (audits.size) {
 }
 mkdirSync(resolve(root, 'bench/results'), { recursive: true });
 writeFileSync(
-  resolve(root, 'bench/results/lighthouse.json'),
+  resolve(root, paths ? 'bench/results/lighthouse-paths.json' : 'bench/results/lighthouse.json'),
   JSON.stringify({ targets: TARGETS, runs, pages: rows }, null, 2) + '\n',
 );
 if (missed.length) {
