@@ -325,13 +325,23 @@ function layoutFaults(): string[] {
 
 test.describe('layout', () => {
   for (const { name, path } of PAGES) {
-    test(`${name}: fits 320 px wide and a 1920×1080 projector in present mode`, async ({
+    test(`${name}: fits 320 px wide, a laptop scrolled to its full-width part, and a 1920×1080 projector in present mode`, async ({
       page,
     }) => {
       await page.setViewportSize({ width: 320, height: 640 });
       await open(page, path);
       await expect(visibleCanvas(page)).toBeVisible();
       await expect.poll(() => page.evaluate(layoutFaults), { message: '320 px' }).toEqual([]);
+      // A laptop, scrolled to the full-width part under the demo: the stage (sticky beside the
+      // controls) must not ride over it.
+      await page.setViewportSize({ width: 1280, height: 800 });
+      await page.evaluate(() =>
+        document.querySelector('.demo-wide')?.scrollIntoView({ block: 'center' }),
+      );
+      await expect
+        .poll(() => page.evaluate(layoutFaults), { message: '1280 px, scrolled' })
+        .toEqual([]);
+      await page.evaluate(() => window.scrollTo(0, 0));
       await page.setViewportSize({ width: 1920, height: 1080 });
       await page.locator('h1').click();
       await page.keyboard.press('f');
