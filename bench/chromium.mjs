@@ -1,11 +1,45 @@
 /**
  * The browser the page benches run in: the end-to-end tests' own (tests/e2e/browser.mjs), with the
- * same flags, so WebGL runs on SwiftShader as in the tests.
+ * same flags but one, chosen by `--gpu` (see GPU_MODES).
  */
 import { chromium } from '@playwright/test';
 import { CHROMIUM_FLAGS, findChromium } from '../tests/e2e/browser.mjs';
 
-export { CHROMIUM_FLAGS };
+/**
+ * Two ways to run Chromium's graphics on a machine with no GPU (Chromium's docs/gpu/swiftshader.md
+ * names both):
+ *
+ * - `fallback` (the default): what Chrome does for a person on such a machine. The page's raster,
+ *   its 2D canvases and the compositor run in software, and WebGL alone runs on SwiftShader.
+ *   chrome://gpu reads "Compositing: Software only" and "WebGL: Software only".
+ * - `driver`: the end-to-end tests' `--use-angle=swiftshader`. SwiftShader stands in for a GPU
+ *   driver, so Chromium takes the paths of a machine with a GPU and runs all of them on the CPU:
+ *   page tiles, 2D canvases, and compositing every frame, which headless Chromium then reads back.
+ *   chrome://gpu reads "Compositing: Hardware accelerated". Chromium's docs present this as the way
+ *   to exercise GPU code on bots without one; no person's browser runs like this.
+ *
+ * The tests keep `driver`, to exercise the GPU paths; the benches model the person, so they default
+ * to `fallback`. Run them with `--gpu driver` to get the tests' setup.
+ */
+export const GPU_MODES = {
+  fallback: ['--use-angle=swiftshader-webgl'],
+  driver: ['--use-angle=swiftshader'],
+};
+
+/** `--gpu fallback|driver` from argv (default `fallback`); an unknown mode stops the bench. */
+export function gpuMode(argv = process.argv.slice(2)) {
+  const at = argv.indexOf('--gpu');
+  const mode = at >= 0 ? argv[at + 1] : 'fallback';
+  if (!mode || !Object.hasOwn(GPU_MODES, mode)) {
+    throw new Error(`--gpu takes one of ${Object.keys(GPU_MODES).join(', ')}; got ${mode}`);
+  }
+  return mode;
+}
+
+/** The tests' flags with the graphics of `mode` (GPU_MODES) in place of theirs. */
+export function benchFlags(mode = gpuMode()) {
+  return [...CHROMIUM_FLAGS.filter((flag) => !flag.startsWith('--use-angle=')), ...GPU_MODES[mode]];
+}
 
 /** The executable's path; undefined means Playwright's own browser (Playwright finds it). */
 export function chromiumPath() {
@@ -17,10 +51,10 @@ export function chromiumExecutable() {
   return chromiumPath() ?? chromium.executablePath();
 }
 
-export function launchChromium(extraArgs = []) {
+export function launchChromium(extraArgs = [], mode = gpuMode()) {
   const executablePath = chromiumPath();
   return chromium.launch({
     ...(executablePath ? { executablePath } : {}),
-    args: [...CHROMIUM_FLAGS, ...extraArgs],
+    args: [...benchFlags(mode), ...extraArgs],
   });
 }

@@ -13,6 +13,10 @@
  *   node bench/demos.mjs                  # the tables, and bench/results/demos.json
  *   node bench/demos.mjs --strict         # the same, exit code 1 when a target is missed
  *   node bench/demos.mjs --only arcball,spheres
+ *   node bench/demos.mjs --gpu driver     # SwiftShader as the GPU, as the tests run it
+ *
+ * Chromium draws as for a person on a machine without a GPU (`--gpu fallback`, the default):
+ * software compositing, WebGL on SwiftShader. bench/chromium.mjs explains both modes.
  *
  * Targets: frame median ≤ 8 ms, no draw call while idle, first draw ≤ 300 ms, pass 2's heap within
  * 10 % of pass 1's, no WebGL context alive but the page's own demos', none left by removed embeds.
@@ -27,7 +31,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { preview } from 'vite';
-import { launchChromium } from './chromium.mjs';
+import { gpuMode, launchChromium } from './chromium.mjs';
 import { benchOptions, demoPages } from './pages.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -518,7 +522,8 @@ async function main() {
     plugins: [benchPages],
   });
   const base = server.resolvedUrls?.local[0] ?? `http://localhost:${port}/`;
-  const browser = await launchChromium();
+  const gpu = gpuMode();
+  const browser = await launchChromium([], gpu);
   let rows = [],
     walk = [[], []],
     churn = null;
@@ -540,11 +545,12 @@ async function main() {
   }
 
   const { table, failures } = report(rows, walk, churn);
+  console.log(`Graphics: --gpu ${gpu}\n`);
   console.log(table);
   mkdirSync(resolve(root, 'bench/results'), { recursive: true });
   writeFileSync(
     resolve(root, 'bench/results/demos.json'),
-    JSON.stringify({ targets: TARGETS, pages: rows, walk, churn }, null, 2) + '\n',
+    JSON.stringify({ targets: TARGETS, gpu, pages: rows, walk, churn }, null, 2) + '\n',
   );
   if (failures.length) {
     console.log(`\nMissed: ${failures.join('; ')}`);

@@ -11,6 +11,10 @@
  *   node bench/lighthouse.mjs --strict             # exit code 1 when a page misses a target
  *   node bench/lighthouse.mjs --runs 3             # each page 3 times, the median run kept
  *   node bench/lighthouse.mjs --paths offthread/main/,offthread/worker/   # any paths of dist/
+ *   node bench/lighthouse.mjs --gpu driver         # SwiftShader as the GPU, as the tests run it
+ *
+ * Chromium runs as it does for a person on a machine without a GPU: software compositing, WebGL on
+ * SwiftShader (`--gpu fallback`, the default; bench/chromium.mjs explains both modes).
  *
  * One browser serves every run: it is started with a remote-debugging port, and Lighthouse opens
  * a fresh tab per page through it (what its CLI does per run, without a browser start each time).
@@ -22,11 +26,13 @@ import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import lighthouse, { desktopConfig } from 'lighthouse';
 import { preview } from 'vite';
-import { CHROMIUM_FLAGS, chromiumExecutable } from './chromium.mjs';
+import { benchFlags, chromiumExecutable, gpuMode } from './chromium.mjs';
 import { benchOptions, demoPages } from './pages.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const options = benchOptions();
+/** How Chromium draws: `--gpu fallback` (the default, as for a person without a GPU) or `driver`. */
+const gpu = gpuMode();
 const port = Number(process.env.BENCH_PORT ?? 4424);
 const debuggingPort = port + 1;
 
@@ -51,7 +57,7 @@ async function startChromium() {
     chromiumExecutable(),
     [
       '--headless=new',
-      ...CHROMIUM_FLAGS,
+      ...benchFlags(gpu),
       `--remote-debugging-port=${debuggingPort}`,
       `--user-data-dir=${profile}`,
       '--disable-extensions',
@@ -191,6 +197,7 @@ for (const row of rows) {
       `${(m['cumulative-layout-shift'] ?? 0).toFixed(3)} | ${short.length ? `**${short.map(([id]) => id).join(', ')}**` : 'yes'} |`,
   );
 }
+console.log(`Graphics: --gpu ${gpu}\n`);
 console.log(lines.join('\n'));
 const audits = new Map();
 for (const row of rows) {
@@ -209,7 +216,7 @@ if (audits.size) {
 mkdirSync(resolve(root, 'bench/results'), { recursive: true });
 writeFileSync(
   resolve(root, paths ? 'bench/results/lighthouse-paths.json' : 'bench/results/lighthouse.json'),
-  JSON.stringify({ targets: TARGETS, runs, pages: rows }, null, 2) + '\n',
+  JSON.stringify({ targets: TARGETS, gpu, runs, pages: rows }, null, 2) + '\n',
 );
 if (missed.length) {
   console.log(`\nMissed: ${missed.join(', ')}`);
