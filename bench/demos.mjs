@@ -36,6 +36,8 @@ import { benchOptions, demoPages } from './pages.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const options = benchOptions();
+/** How Chromium draws: `--gpu fallback` (the default) or `driver` (bench/chromium.mjs). */
+const gpu = gpuMode();
 const port = Number(process.env.BENCH_PORT ?? 4421);
 
 export const TARGETS = { frameMs: 8, idleDraws: 0, firstDrawMs: 300, heapGrowth: 0.1 };
@@ -522,7 +524,6 @@ async function main() {
     plugins: [benchPages],
   });
   const base = server.resolvedUrls?.local[0] ?? `http://localhost:${port}/`;
-  const gpu = gpuMode();
   const browser = await launchChromium([], gpu);
   let rows = [],
     walk = [[], []],

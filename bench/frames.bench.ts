@@ -6,6 +6,9 @@
  * Like allocations.bench.ts it does its work when Vitest collects it: it builds the site with the
  * test harness (`vite build --mode test`), serves it, opens tests/e2e/harness/gl.html and calls
  * `glHarness.frameTimes`, then writes bench/results/frames.json for bench/report.mjs.
+ *
+ * It keeps the tests' flags (SwiftShader as the GPU driver: `--gpu driver` of the page benches, see
+ * bench/chromium.mjs). It times WebGL frames alone, which run on SwiftShader in either mode.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';

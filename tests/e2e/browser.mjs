@@ -2,7 +2,8 @@
  * Finds the Chromium the end-to-end tests and the page benches run in: `$CHROME_PATH`, then
  * Debian's `/usr/bin/chromium`, then the browser of a normal Playwright install. Stops with
  * instructions when there is none. Plain JavaScript (types in browser.d.mts), so that the plain
- * Node scripts of bench/ launch the same browser with the same flags as playwright.config.ts.
+ * Node scripts of bench/ launch the same browser as playwright.config.ts, with the same flags but
+ * the graphics mode they choose (`--gpu`, bench/chromium.mjs).
  */
 import { existsSync } from 'node:fs';
 import { chromium } from '@playwright/test';
