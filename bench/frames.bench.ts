@@ -12,10 +12,9 @@
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { chromium } from '@playwright/test';
 import { build, preview } from 'vite';
 import { bench } from 'vitest';
-import { CHROMIUM_FLAGS, findChromium } from '../tests/e2e/browser.mjs';
+import { launchChromium } from './chromium.mjs';
 
 const root = resolve(import.meta.dirname, '..');
 await build({ root, mode: 'test', logLevel: 'warn' });
@@ -26,11 +25,7 @@ const server = await preview({
   logLevel: 'warn',
 });
 const url = server.resolvedUrls?.local[0] ?? 'http://localhost:4175/';
-const found = findChromium();
-const browser = await chromium.launch({
-  ...(found.executablePath ? { executablePath: found.executablePath } : {}),
-  args: CHROMIUM_FLAGS,
-});
+const browser = await launchChromium([], 'driver');
 const results: unknown[] = [];
 try {
   const page = await browser.newPage({ viewport: { width: 1000, height: 700 } });

@@ -17,10 +17,49 @@ function addressOf(file) {
   return new URL(page ? file.slice(0, -'index.html'.length) : file, self.registration.scope).href;
 }
 
-self.addEventListener('install', (event) => {
-  event.waitUntil(
-    caches.open(CACHE).then((cache) => cache.addAll(FILES.map((file) => addressOf(file)))),
+/**
+ * Every file of the build into the cache, all or none, each kept without its Vary header. Vite's
+ * server and some hosts send "Vary: Origin", and a module script is asked for with an Origin, so
+ * the route below would never find it; these files are the same whoever asks.
+ */
+async function precache(cache) {
+  const fetched = await Promise.all(
+    FILES.map(async (file) => {
+      const address = addressOf(file);
+      const response = await fetch(address);
+      if (!response.ok) throw new Error(`${address}: ${response.status}`);
+      return { address, response };
+    }),
   );
+  await Promise.all(
+    fetched.map(({ address, response }) => {
+      const headers = new Headers(response.headers);
+      headers.delete('Vary');
+      const { status, statusText } = response;
+      return cache.put(address, new Response(response.body, { status, statusText, headers }));
+    }),
+  );
+}
+
+self.addEventListener('install', (event) => {
+  event.waitUntil(caches.open(CACHE).then(precache));
+  // Where the browser has static routes (Chromium 123+), the hashed scripts, style sheets and
+  // fonts come straight from this version's cache, without waking this worker for each one: that
+  // dispatch cost 40–70 ms of every change of slide on the bench machine (bench/README). Pages
+  // still come through 'fetch' below, which drops their query. A browser without the route, or
+  // one that refuses it, keeps answering every request through 'fetch'.
+  try {
+    event
+      .addRoutes?.({
+        condition: {
+          urlPattern: { pathname: new URL('assets/*', self.registration.scope).pathname },
+        },
+        source: { cacheName: CACHE },
+      })
+      ?.catch(() => {});
+  } catch {
+    // As above: 'fetch' answers.
+  }
 });
 
 self.addEventListener('activate', (event) => {

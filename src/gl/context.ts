@@ -45,6 +45,35 @@ export function createContext(
   }
 }
 
+/**
+ * Whether the document is being unloaded for good (a navigation, not the back/forward cache). Set
+ * by a capture listener added before any demo's own 'pagehide' handler, so it is known when they
+ * dispose.
+ */
+let unloading = false;
+if (typeof window !== 'undefined') {
+  window.addEventListener(
+    'pagehide',
+    (event) => {
+      unloading = !event.persisted;
+    },
+    { capture: true },
+  );
+  window.addEventListener('pageshow', () => {
+    unloading = false;
+  });
+}
+
+/**
+ * Gives a demo's context back at once (browsers keep only about 16 alive), unless the document is
+ * being unloaded: the browser then frees every context itself, and asking for the loss is a round
+ * trip to the GPU process (about 8 ms on SwiftShader) that the next slide's start waits behind.
+ */
+export function releaseContext(gl: WebGL2RenderingContext): void {
+  if (unloading || gl.isContextLost()) return;
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+}
+
 let software: boolean | undefined;
 
 /** Where the answer is kept for the tab's other pages (sessionStorage: the renderer stays put). */

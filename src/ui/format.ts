@@ -5,20 +5,52 @@
 import type { AngleUnits, Language } from './preferences';
 import { getLanguage, getUnits } from './preferences';
 
-const formatters = new Map<string, Intl.NumberFormat>();
+/** A string of decimal digits plus one in its last place: "129" → "130", "99" → "100", "" → "1". */
+function roundUp(digits: string): string {
+  let i = digits.length - 1;
+  while (i >= 0 && digits[i] === '9') i--;
+  const bumped = i < 0 ? '1' : digits.slice(0, i) + String(Number(digits[i]) + 1);
+  return bumped + '0'.repeat(digits.length - 1 - i);
+}
 
-function formatter(language: Language, digits: number): Intl.NumberFormat {
-  const key = `${language}:${digits}`;
-  let f = formatters.get(key);
-  if (!f) {
-    f = new Intl.NumberFormat(language === 'en' ? 'en-US' : 'pt-BR', {
-      minimumFractionDigits: digits,
-      maximumFractionDigits: digits,
-      useGrouping: false,
-    });
-    formatters.set(key, f);
-  }
-  return f;
+/**
+ * `magnitude` (≥ 0) with exactly `digits` decimals and a '.' mark, rounded half away from zero on
+ * the shortest decimal that reads back as the number, as Intl.NumberFormat rounds: 1.0005 gives
+ * "1.001", where toFixed, which rounds the exact binary value 1.000499…, gives "1.000". Written out
+ * here because a page's first Intl.NumberFormat loads the locale's data, 35–60 ms of a cold page
+ * load on the bench machine (bench/README).
+ */
+function fixedDecimal(magnitude: number, digits: number): string {
+  const [mantissa = '0', exponent = '0'] = magnitude.toExponential().split('e');
+  const significant = mantissa.replace('.', '');
+  // How many significant digits the rounded number keeps; at 0 only the rounding of the first one
+  // is left (0.0006 → 0.001), below 0 the number rounds to zero.
+  const kept = Number(exponent) + 1 + digits;
+  let scaled = kept > 0 ? significant.slice(0, kept).padEnd(kept, '0') : '';
+  if (kept >= 0 && (significant[kept] ?? '0') >= '5') scaled = roundUp(scaled);
+  const text = scaled.padStart(digits + 1, '0');
+  return digits === 0 ? text : `${text.slice(0, -digits)}.${text.slice(-digits)}`;
+}
+
+/**
+ * A number with `digits` decimals in the language's notation, a hyphen-minus for negatives and, when
+ * asked, groups of thousands: pt-BR "1.234,5", English "1,234.5".
+ */
+export function formatFixed(
+  value: number,
+  digits: number,
+  language: Language,
+  grouping = false,
+): string {
+  const [whole = '0', fraction] = fixedDecimal(Math.abs(value), digits).split('.');
+  const [mark, group] = language === 'en' ? ['.', ','] : [',', '.'];
+  const integer = grouping ? whole.replace(/\B(?=(\d{3})+$)/g, group) : whole;
+  return `${value < 0 ? '-' : ''}${integer}${fraction === undefined ? '' : mark + fraction}`;
+}
+
+/** A count grouped in the reader's notation: 100.000 (pt-BR), 100,000 (English). */
+export function formatCount(value: number, language: Language = getLanguage()): string {
+  return formatFixed(Math.round(value), 0, language, true);
 }
 
 /** A number with a fixed count of decimals, never "−0". */
@@ -28,7 +60,7 @@ export function formatNumber(
   language: Language = getLanguage(),
 ): string {
   if (!Number.isFinite(value)) return '—';
-  const text = formatter(language, digits).format(value === 0 ? 0 : value);
+  const text = formatFixed(value, digits, language);
   // Rounding can leave "-0,000"; show it as 0.
   return /^-0([.,]0+)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
 }

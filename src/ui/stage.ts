@@ -3,7 +3,7 @@
  * reader drags (with sliders as the keyboard alternative), and clean-up when the page is left.
  */
 import { mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
-import { createContext, showNoWebGL } from '../gl/context';
+import { createContext, releaseContext, showNoWebGL } from '../gl/context';
 import { FrameLoop, type FrameInfo } from '../gl/frame';
 import { lookAtPerspective } from '../gl/renderer';
 import { h } from './dom';
@@ -211,8 +211,7 @@ export function createStage(
       canvas.removeEventListener('pointercancel', onUp);
       unsubscribe();
       loop.dispose();
-      // Give the context back at once (browsers keep only about 16 alive).
-      gl.getExtension('WEBGL_lose_context')?.loseContext();
+      releaseContext(gl);
     },
   };
   return stage;

@@ -81,6 +81,16 @@ test('after one visit every slide opens with the server gone', async ({ page }) 
   await expect(page.locator('h1 [data-lang="en"]')).toBeVisible();
   await expect(page.locator('.stage-canvas')).toBeVisible();
   await expect(page.locator('.slide-text [data-lang="en"] .katex').first()).toBeVisible();
+  // Its scripts, style sheets and fonts came by the worker's static route, straight from the cache,
+  // with no fetch event (Chromium 123+ reports where each came from).
+  const sources = await page.evaluate(() =>
+    performance
+      .getEntriesByType('resource')
+      .filter((entry) => new URL(entry.name).pathname.startsWith('/assets/'))
+      .map((entry) => (entry as { workerFinalSourceType?: string }).workerFinalSourceType),
+  );
+  expect(sources.length).toBeGreaterThan(3);
+  expect(new Set(sources)).toEqual(new Set(['cache']));
   // uPlot is a lazy chunk: it too was kept.
   await page.goto(`${host.origin}/slides/matrix-representation/`);
   await expect(page.locator('.demo-wide canvas, .plot canvas').first()).toBeVisible();

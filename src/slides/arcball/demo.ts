@@ -37,7 +37,7 @@ import {
 import { ArcballOverlay, axisName } from '../../ui/arcball-overlay';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
+import { formatAngle, formatCount, formatNumber } from '../../ui/format';
 import { heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import type { Demo, DemoContext } from '../../ui/shell';
@@ -131,8 +131,8 @@ function objMessage(problem: ObjProblem): Bilingual {
       };
     case 'triangles':
       return {
-        pt: `Linha ${problem.line}: o modelo passa de ${problem.limit.toLocaleString('pt-BR')} triângulos; simplifique-o (por exemplo com o Decimate do Blender).`,
-        en: `Line ${problem.line}: the model goes past ${problem.limit.toLocaleString('en-US')} triangles; simplify it (Blender’s Decimate, for one).`,
+        pt: `Linha ${problem.line}: o modelo passa de ${formatCount(problem.limit, 'pt')} triângulos; simplifique-o (por exemplo com o Decimate do Blender).`,
+        en: `Line ${problem.line}: the model goes past ${formatCount(problem.limit, 'en')} triangles; simplify it (Blender’s Decimate, for one).`,
       };
     case 'empty':
       return {
@@ -399,7 +399,7 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
       ? t(statusText)
       : t({
           pt: `Ou solte um arquivo .obj sobre a figura (até 10 MB e ${OBJ_MAX_TRIANGLES / 1000} mil triângulos).`,
-          en: `Or drop an .obj file on the picture (up to 10 MB and ${OBJ_MAX_TRIANGLES.toLocaleString('en-US')} triangles).`,
+          en: `Or drop an .obj file on the picture (up to 10 MB and ${formatCount(OBJ_MAX_TRIANGLES, 'en')} triangles).`,
         });
     status.classList.toggle('bad', statusBad);
   };
@@ -463,8 +463,8 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
     const triangles = result.triangles;
     say(
       {
-        pt: `“${objName}”: ${triangles.toLocaleString('pt-BR')} triângulos, ${result.vertices.toLocaleString('pt-BR')} vértices, centrado e ajustado à esfera.`,
-        en: `“${objName}”: ${triangles.toLocaleString('en-US')} triangles, ${result.vertices.toLocaleString('en-US')} vertices, centred and fitted to the sphere.`,
+        pt: `“${objName}”: ${formatCount(triangles, 'pt')} triângulos, ${formatCount(result.vertices, 'pt')} vértices, centrado e ajustado à esfera.`,
+        en: `“${objName}”: ${formatCount(triangles, 'en')} triangles, ${formatCount(result.vertices, 'en')} vertices, centred and fitted to the sphere.`,
       },
       false,
     );

@@ -8,7 +8,7 @@
  */
 import type { ReadonlyMat4, ReadonlyQuat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
-import { createContext } from '../../gl/context';
+import { createContext, releaseContext } from '../../gl/context';
 import { FrameLoop } from '../../gl/frame';
 import { createAirplane, createAxisLines, createCube, type Mesh } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
@@ -162,7 +162,7 @@ export class StudentView {
     this.loop?.dispose();
     this.loop = null;
     const gl = this.gl;
-    if (gl && !gl.isContextLost()) gl.getExtension('WEBGL_lose_context')?.loseContext();
+    if (gl) releaseContext(gl);
     this.gl = null;
   }
 

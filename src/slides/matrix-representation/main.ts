@@ -17,7 +17,7 @@ import { quatFromEuler } from '../../math/euler';
 import { slerp } from '../../math/interpolate';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, uid } from '../../ui/dom';
-import { formatAngle, formatNumber, formatScientific } from '../../ui/format';
+import { formatAngle, formatCount, formatNumber, formatScientific } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { getLanguage, onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
@@ -318,8 +318,7 @@ mountSlide((context) => {
     },
   });
   /** A whole number grouped in the reader's notation: 100.000 (pt-BR), 100,000 (English). */
-  const count = (text: string, language = getLanguage()) =>
-    Number(text).toLocaleString(language === 'en' ? 'en-US' : 'pt-BR');
+  const count = (text: string, language = getLanguage()) => formatCount(Number(text), language);
   const countLabel = (text: string): Bilingual => ({
     pt: count(text, 'pt'),
     en: count(text, 'en'),

@@ -12,7 +12,7 @@
  * attributes: `data-pixels-per-unit` (CSS pixels per unit) and `data-origin-x`/`data-origin-y`
  * (where 0 is, in CSS pixels from the canvas's top-left corner; y grows downward on screen).
  */
-import { createContext, showNoWebGL } from '../../gl/context';
+import { createContext, releaseContext, showNoWebGL } from '../../gl/context';
 import { FrameLoop } from '../../gl/frame';
 import { PlanePainter, type Rgba } from '../../gl/plane-painter';
 import { PlaneRenderer } from '../../gl/plane-renderer';
@@ -262,7 +262,7 @@ export class ComplexPlane {
   dispose(): void {
     for (const cleanup of this.cleanups) cleanup();
     this.loop?.dispose();
-    if (this.loop) this.loop.gl.getExtension('WEBGL_lose_context')?.loseContext();
+    if (this.loop) releaseContext(this.loop.gl);
     this.element.remove();
   }
 

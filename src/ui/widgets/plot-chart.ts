@@ -5,7 +5,7 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { h } from '../dom';
-import { formatNumber, formatScientific, superscript } from '../format';
+import { formatFixed, formatNumber, formatScientific, superscript } from '../format';
 import { getLanguage, onPreferencesChange } from '../preferences';
 import { t } from '../strings';
 import type { Plot, PlotOptions } from './plot';
@@ -126,11 +126,10 @@ function linearTicks(
     Math.abs(increment * 10 ** decimals - Math.round(increment * 10 ** decimals)) > 1e-6
   )
     decimals++;
-  const format = new Intl.NumberFormat(getLanguage() === 'en' ? 'en-US' : 'pt-BR', {
-    minimumFractionDigits: decimals,
-    maximumFractionDigits: decimals,
-  });
-  return splits.map((v) => (v == null ? '' : format.format(v).replace('-', '−')));
+  const language = getLanguage();
+  return splits.map((v) =>
+    v == null ? '' : formatFixed(v, decimals, language, true).replace('-', '−'),
+  );
 }
 
 /** A log axis's labels: "10⁻⁵" at powers of ten (every other one when they crowd), else none. */

@@ -40,3 +40,81 @@ describe('the service worker of the build', () => {
     expect(() => new Function(source)).not.toThrow();
   });
 });
+
+describe('the service worker’s install', () => {
+  const template = readFileSync(
+    resolve(import.meta.dirname, '../../../build/service-worker.js'),
+    'utf8',
+  );
+
+  /** Runs the worker's source against a fake worker scope; returns its handlers and cache. */
+  function load(files: string[], statusOf: (url: string) => number = () => 200) {
+    const handlers = new Map<string, (event: unknown) => void>();
+    const cache = new Map<string, Response>();
+    const scope = {
+      registration: { scope: 'https://host.example/lesson/' },
+      location: { origin: 'https://host.example' },
+      addEventListener: (type: string, handler: (event: unknown) => void) =>
+        handlers.set(type, handler),
+    };
+    const caches = {
+      open: async () => ({
+        put: async (url: string, response: Response) => void cache.set(url, response),
+      }),
+    };
+    const fetch = async (url: string) =>
+      new Response(`body of ${url}`, {
+        status: statusOf(url),
+        headers: { 'Content-Type': 'text/javascript', Vary: 'Origin' },
+      });
+    const source = serviceWorkerSource(template, files, 'v1');
+    new Function('self', 'caches', 'fetch', source)(scope, caches, fetch);
+    /** Dispatches 'install' and resolves when its waitUntil does; `addRoutes` as given. */
+    const install = async (addRoutes?: (rules: unknown) => Promise<void>) => {
+      let done: Promise<unknown> = Promise.resolve();
+      handlers.get('install')?.({ waitUntil: (p: Promise<unknown>) => (done = p), addRoutes });
+      await done;
+    };
+    return { cache, install };
+  }
+
+  it('keeps every file without its Vary header, so a module script’s request finds it', async () => {
+    const { cache, install } = load(['assets/a-1.js', 'slides/x/index.html']);
+    await install();
+    expect([...cache.keys()]).toEqual([
+      'https://host.example/lesson/assets/a-1.js',
+      'https://host.example/lesson/slides/x/',
+    ]);
+    const kept = cache.get('https://host.example/lesson/assets/a-1.js') as Response;
+    expect(kept.headers.get('Vary')).toBeNull();
+    expect(kept.headers.get('Content-Type')).toBe('text/javascript');
+    expect(await kept.text()).toBe('body of https://host.example/lesson/assets/a-1.js');
+  });
+
+  it('fails when a file is missing, so a half-filled version never takes over', async () => {
+    const { install } = load(['assets/a-1.js', 'assets/b-2.js'], (url) =>
+      url.endsWith('b-2.js') ? 404 : 200,
+    );
+    await expect(install()).rejects.toThrow('b-2.js: 404');
+  });
+
+  it('routes the hashed assets to its own cache, and installs where routes are refused or absent', async () => {
+    const routes: unknown[] = [];
+    await load(['assets/a-1.js']).install(async (rules) => void routes.push(rules));
+    expect(routes).toEqual([
+      {
+        condition: { urlPattern: { pathname: '/lesson/assets/*' } },
+        source: { cacheName: 'lesson-v1' },
+      },
+    ]);
+    await expect(load(['assets/a-1.js']).install()).resolves.toBeUndefined();
+    await expect(
+      load(['assets/a-1.js']).install(() => Promise.reject(new TypeError('no cacheName'))),
+    ).resolves.toBeUndefined();
+    await expect(
+      load(['assets/a-1.js']).install(() => {
+        throw new TypeError('not in install');
+      }),
+    ).resolves.toBeUndefined();
+  });
+});
