@@ -43,19 +43,22 @@ async function precache(cache) {
 
 self.addEventListener('install', (event) => {
   event.waitUntil(caches.open(CACHE).then(precache));
-  // Where the browser has static routes (Chromium 123+), the hashed scripts, style sheets and
-  // fonts come straight from this version's cache, without waking this worker for each one: that
-  // dispatch cost 40–70 ms of every change of slide on the bench machine (bench/README). Pages
-  // still come through 'fetch' below, which drops their query. A browser without the route, or
-  // one that refuses it, keeps answering every request through 'fetch'.
+  // Where the browser has static routes (Chromium 123+), what needs no rewriting comes straight
+  // from this version's cache, without waking this worker: the hashed scripts, style sheets and
+  // fonts, boot.js (it holds up the parser), and the pages asked for with no query. The fetch event
+  // cost 40–70 ms of every change of slide on the bench machine (bench/README). A page with a query
+  // (?lang=en, a demo's state) or without its final slash still comes through 'fetch' below, which
+  // drops them. A browser without routes, or one that refuses these, answers all through 'fetch'.
+  const path = (relative) => new URL(relative, self.registration.scope).pathname;
+  const fromCache = (condition) => ({ condition, source: { cacheName: CACHE } });
   try {
     event
-      .addRoutes?.({
-        condition: {
-          urlPattern: { pathname: new URL('assets/*', self.registration.scope).pathname },
-        },
-        source: { cacheName: CACHE },
-      })
+      .addRoutes?.([
+        fromCache({ urlPattern: { pathname: path('assets/*') } }),
+        fromCache({ urlPattern: { pathname: path('boot.js') } }),
+        fromCache({ requestMode: 'navigate', urlPattern: { pathname: path('./'), search: '' } }),
+        fromCache({ requestMode: 'navigate', urlPattern: { pathname: path('*/'), search: '' } }),
+      ])
       ?.catch(() => {});
   } catch {
     // As above: 'fetch' answers.

@@ -94,6 +94,11 @@ test('after one visit every slide opens with the server gone', async ({ page }) 
   // uPlot is a lazy chunk: it too was kept.
   await page.goto(`${host.origin}/slides/matrix-representation/`);
   await expect(page.locator('.demo-wide canvas, .plot canvas').first()).toBeVisible();
+  // A page asked for with no query comes by a route too (one with a query comes through 'fetch').
+  const navigationSource = () =>
+    (performance.getEntriesByType('navigation')[0] as { workerFinalSourceType?: string })
+      .workerFinalSourceType;
+  expect(await page.evaluate(navigationSource)).toBe('cache');
   await page.goto(`${host.origin}/playground`);
   await expect(page.locator('.stage-canvas')).toBeVisible();
   expect(problems).toEqual([]);

@@ -98,14 +98,26 @@ describe('the service worker’s install', () => {
     await expect(install()).rejects.toThrow('b-2.js: 404');
   });
 
-  it('routes the hashed assets to its own cache, and installs where routes are refused or absent', async () => {
+  it('routes what needs no rewriting to its own cache, and installs where routes are refused or absent', async () => {
     const routes: unknown[] = [];
     await load(['assets/a-1.js']).install(async (rules) => void routes.push(rules));
+    const cache = { cacheName: 'lesson-v1' };
     expect(routes).toEqual([
-      {
-        condition: { urlPattern: { pathname: '/lesson/assets/*' } },
-        source: { cacheName: 'lesson-v1' },
-      },
+      [
+        { condition: { urlPattern: { pathname: '/lesson/assets/*' } }, source: cache },
+        { condition: { urlPattern: { pathname: '/lesson/boot.js' } }, source: cache },
+        {
+          condition: { requestMode: 'navigate', urlPattern: { pathname: '/lesson/', search: '' } },
+          source: cache,
+        },
+        {
+          condition: {
+            requestMode: 'navigate',
+            urlPattern: { pathname: '/lesson/*/', search: '' },
+          },
+          source: cache,
+        },
+      ],
     ]);
     await expect(load(['assets/a-1.js']).install()).resolves.toBeUndefined();
     await expect(
