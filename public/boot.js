@@ -1,5 +1,6 @@
-// Runs before the page paints (a classic script, no module): picks the language and the embed
-// layout so the page never flashes in the wrong one. Same rules as src/ui/preferences.ts.
+// Runs before the page paints (a classic script, no module): picks the language, the embed layout
+// and present mode, so the page never flashes in the wrong one. Same rules as src/ui/preferences.ts
+// (the language) and mountPresentMode in src/ui/shell.ts (present mode, kept for the tab).
 (function () {
   var root = document.documentElement;
   var params = new URLSearchParams(location.search);
@@ -12,6 +13,18 @@
   }
   var lang = asked === 'en' || asked === 'pt' ? asked : stored === 'en' ? 'en' : 'pt';
   root.lang = lang === 'en' ? 'en' : 'pt-BR';
-  if (params.get('embed') === '1') root.classList.add('embed');
+  var embedded = params.get('embed') === '1';
+  if (embedded) root.classList.add('embed');
+  try {
+    // A teacher going through the slides in present mode: the next slide paints in it at once.
+    if (
+      !embedded &&
+      /\/slides\//.test(location.pathname) &&
+      sessionStorage.getItem('lesson.present') === '1'
+    )
+      root.classList.add('presenting');
+  } catch {
+    // Storage disabled: present mode lasts for one page, as the module has it.
+  }
   root.classList.add('js');
 })();

@@ -168,6 +168,39 @@ for (const [index, slide] of slides.entries()) {
   });
 }
 
+test('present mode carries to the next slide, which paints in it from the start', async ({
+  page,
+}) => {
+  await openSlide(page, 'rotations');
+  await page.locator('h1').click();
+  await page.keyboard.press('f');
+  await expect(page.locator('html')).toHaveClass(/presenting/);
+  // Read when the HTML is parsed, before any module runs: boot.js alone has decided by then.
+  await page.addInitScript(() => {
+    document.addEventListener('readystatechange', () => {
+      if (document.readyState !== 'interactive') return;
+      const presenting = document.documentElement.classList.contains('presenting');
+      (window as { presentingAtParse?: boolean }).presentingAtParse = presenting;
+    });
+  });
+  const atParse = () => (window as { presentingAtParse?: boolean }).presentingAtParse;
+  const problems = await openSlide(page, 'representations');
+  expect(await page.evaluate(atParse)).toBe(true);
+  await expect(page.locator('html')).toHaveClass(/presenting/);
+  await expect(page.locator('.slide-text')).toBeHidden();
+  // An embedded demo never presents, even in a tab that does.
+  await openSlide(page, 'representations', '?embed=1');
+  expect(await page.evaluate(atParse)).toBe(false);
+  await expect(page.locator('html')).not.toHaveClass(/presenting/);
+  // Leaving present mode on one slide leaves it for the next.
+  await openSlide(page, 'representations');
+  await page.keyboard.press('Escape');
+  await expect(page.locator('html')).not.toHaveClass(/presenting/);
+  await openSlide(page, 'rotation-matrices');
+  expect(await page.evaluate(atParse)).toBe(false);
+  expect(problems).toEqual([]);
+});
+
 test.describe('representations: every field edits the one orientation', () => {
   const fields = (page: Page, group: string) => page.locator(`.${group} input`);
 
