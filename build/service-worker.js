@@ -26,7 +26,9 @@ async function precache(cache) {
   const fetched = await Promise.all(
     FILES.map(async (file) => {
       const address = addressOf(file);
-      const response = await fetch(address);
+      // Asked of the server (revalidated), not of the HTTP cache: the pages and boot.js have no
+      // hash in their names, and a host's max-age could hand this version the previous one's.
+      const response = await fetch(address, { cache: 'no-cache' });
       if (!response.ok) throw new Error(`${address}: ${response.status}`);
       return { address, response };
     }),

@@ -17,12 +17,18 @@
   if (embedded) root.classList.add('embed');
   try {
     // A teacher going through the slides in present mode: the next slide paints in it at once.
+    // Only on slide pages (build/slide.html marks them), where the module gives the ways out.
     if (
       !embedded &&
-      /\/slides\//.test(location.pathname) &&
+      root.hasAttribute('data-slide') &&
       sessionStorage.getItem('lesson.present') === '1'
-    )
+    ) {
       root.classList.add('presenting');
+      // Should the module not start (a script error), the text is not left hidden.
+      addEventListener('load', function () {
+        if (!document.querySelector('.leave-present')) root.classList.remove('presenting');
+      });
+    }
   } catch {
     // Storage disabled: present mode lasts for one page, as the module has it.
   }

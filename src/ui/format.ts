@@ -34,7 +34,8 @@ function fixedDecimal(magnitude: number, digits: number): string {
 
 /**
  * A number with `digits` decimals in the language's notation, a hyphen-minus for negatives and, when
- * asked, groups of thousands: pt-BR "1.234,5", English "1,234.5".
+ * asked, groups of thousands: pt-BR "1.234,5", English "1,234.5". NaN and ±∞ are "—", and −0 is
+ * "0" (Intl writes "-0").
  */
 export function formatFixed(
   value: number,
@@ -42,6 +43,7 @@ export function formatFixed(
   language: Language,
   grouping = false,
 ): string {
+  if (!Number.isFinite(value)) return '—';
   const [whole = '0', fraction] = fixedDecimal(Math.abs(value), digits).split('.');
   const [mark, group] = language === 'en' ? ['.', ','] : [',', '.'];
   const integer = grouping ? whole.replace(/\B(?=(\d{3})+$)/g, group) : whole;

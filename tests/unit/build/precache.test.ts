@@ -51,6 +51,8 @@ describe('the service worker’s install', () => {
   function load(files: string[], statusOf: (url: string) => number = () => 200) {
     const handlers = new Map<string, (event: unknown) => void>();
     const cache = new Map<string, Response>();
+    /** The cache mode of each request the install made. */
+    const asked: (RequestCache | undefined)[] = [];
     const scope = {
       registration: { scope: 'https://host.example/lesson/' },
       location: { origin: 'https://host.example' },
@@ -62,11 +64,13 @@ describe('the service worker’s install', () => {
         put: async (url: string, response: Response) => void cache.set(url, response),
       }),
     };
-    const fetch = async (url: string) =>
-      new Response(`body of ${url}`, {
+    const fetch = async (url: string, init?: RequestInit) => {
+      asked.push(init?.cache);
+      return new Response(`body of ${url}`, {
         status: statusOf(url),
         headers: { 'Content-Type': 'text/javascript', Vary: 'Origin' },
       });
+    };
     const source = serviceWorkerSource(template, files, 'v1');
     new Function('self', 'caches', 'fetch', source)(scope, caches, fetch);
     /** Dispatches 'install' and resolves when its waitUntil does; `addRoutes` as given. */
@@ -75,12 +79,15 @@ describe('the service worker’s install', () => {
       handlers.get('install')?.({ waitUntil: (p: Promise<unknown>) => (done = p), addRoutes });
       await done;
     };
-    return { cache, install };
+    return { cache, install, asked };
   }
 
   it('keeps every file without its Vary header, so a module script’s request finds it', async () => {
-    const { cache, install } = load(['assets/a-1.js', 'slides/x/index.html']);
+    const { cache, install, asked } = load(['assets/a-1.js', 'slides/x/index.html']);
     await install();
+    // Revalidated with the server: a page's HTML has no hash, and a stale copy would point to the
+    // previous version's files.
+    expect(asked).toEqual(['no-cache', 'no-cache']);
     expect([...cache.keys()]).toEqual([
       'https://host.example/lesson/assets/a-1.js',
       'https://host.example/lesson/slides/x/',

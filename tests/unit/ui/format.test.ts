@@ -95,7 +95,7 @@ describe('the written-out formatter against Intl.NumberFormat', () => {
     }
     let compared = 0;
     for (const value of values)
-      for (const digits of [0, 1, 2, 3, 4, 6])
+      for (const digits of [0, 1, 2, 3, 4, 6, 12])
         for (const language of ['pt', 'en'] as const)
           for (const grouping of [false, true]) {
             expect(formatFixed(value, digits, language, grouping), `${value} to ${digits}`).toBe(
@@ -103,7 +103,7 @@ describe('the written-out formatter against Intl.NumberFormat', () => {
             );
             compared++;
           }
-    expect(compared).toBe(values.length * 24);
+    expect(compared).toBe(values.length * 28);
   });
 
   it('rounds on the shortest decimal, as a reader expects, not on the binary value', () => {
@@ -112,6 +112,14 @@ describe('the written-out formatter against Intl.NumberFormat', () => {
     expect(formatFixed(999.9995, 3, 'pt')).toBe('1000,000');
     expect(formatFixed(0.0006, 3, 'pt')).toBe('0,001');
     expect(formatFixed(0.00049, 3, 'en')).toBe('0.000');
+  });
+
+  it('writes what is not a finite number as a dash, and −0 as 0', () => {
+    for (const value of [Number.NaN, Infinity, -Infinity]) {
+      expect(formatFixed(value, 3, 'pt')).toBe('—');
+      expect(formatCount(value, 'en')).toBe('—');
+    }
+    expect(formatFixed(-0, 2, 'en')).toBe('0.00');
   });
 
   it('groups counts as each language does', () => {
