@@ -1,6 +1,7 @@
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { contentSecurityPolicy } from './build/csp.ts';
+import { katexFontPreload } from './build/font-preload.ts';
 import { precacheServiceWorker } from './build/precache.ts';
 import { slidePages } from './build/slide-pages.ts';
 import { slideText } from './build/slide-text.ts';
@@ -95,6 +96,7 @@ export default defineConfig(({ mode }) => ({
     slideText(),
     trailingSlash(PAGES),
     katexTrimmed(),
+    katexFontPreload(),
     contentSecurityPolicy(),
     precacheServiceWorker(),
   ],

@@ -117,7 +117,7 @@ function probeSoftwareRenderer(): boolean | undefined {
       const info = gl.getExtension('WEBGL_debug_renderer_info');
       if (info) renderer = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
     }
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    releaseContext(gl);
     return /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
   } catch {
     return undefined;

@@ -55,14 +55,14 @@ export function formatCount(value: number, language: Language = getLanguage()): 
   return formatFixed(Math.round(value), 0, language, true);
 }
 
-/** A number with a fixed count of decimals, never "−0". */
+/** A number with a fixed count of decimals (and, when asked, groups of thousands), never "−0". */
 export function formatNumber(
   value: number,
   digits = 3,
   language: Language = getLanguage(),
+  grouping = false,
 ): string {
-  if (!Number.isFinite(value)) return '—';
-  const text = formatFixed(value, digits, language);
+  const text = formatFixed(value, digits, language, grouping);
   // Rounding can leave "-0,000"; show it as 0.
   return /^-0([.,]0+)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
 }

@@ -5,7 +5,7 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { h } from '../dom';
-import { formatFixed, formatNumber, formatScientific, superscript } from '../format';
+import { formatNumber, formatScientific, superscript } from '../format';
 import { getLanguage, onPreferencesChange } from '../preferences';
 import { t } from '../strings';
 import type { Plot, PlotOptions } from './plot';
@@ -127,9 +127,7 @@ function linearTicks(
   )
     decimals++;
   const language = getLanguage();
-  return splits.map((v) =>
-    v == null ? '' : formatFixed(v, decimals, language, true).replace('-', '−'),
-  );
+  return splits.map((v) => (v == null ? '' : formatNumber(v, decimals, language, true)));
 }
 
 /** A log axis's labels: "10⁻⁵" at powers of ten (every other one when they crowd), else none. */
