@@ -280,12 +280,14 @@ export class HypersphereView {
       distance * Math.cos(camera.elevation) * Math.sin(camera.azimuth),
       distance * Math.sin(camera.elevation),
     ];
+    // One clear of the whole buffer for both parts: on SwiftShader a clear limited by the scissor
+    // costs 0.5–0.8 ms at 800×600 (a drawn clear), a whole one next to nothing (bench/README).
+    gl.clearColor(0.97, 0.965, 0.95, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.enable(gl.SCISSOR_TEST);
 
     // ——— The S³ picture, on the left part (drawn with the whole viewport, squeezed) ———
     gl.scissor(0, 0, split, height);
-    gl.clearColor(0.97, 0.965, 0.95, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     lookAtPerspective(this.picture, eye(camera.distance), [0, 0, 0], split / height);
     // Clip x from [−1, 1] to the left part: x′ = s x − (1 − s) w, so labels placed with the
     // stage's matrix land on the picture too.
@@ -326,8 +328,6 @@ export class HypersphereView {
     // ——— The model, on the right part, seen from the same direction ———
     const modelWidth = width - split;
     gl.scissor(split, 0, modelWidth, height);
-    gl.clearColor(1, 1, 1, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.viewport(split, 0, modelWidth, height);
     const modelDistance = 5.2 * Math.max(1, (0.5 * height) / Math.max(1, modelWidth));
     lookAtPerspective(this.modelView, eye(modelDistance), [0, 0, 0], modelWidth / height);
@@ -341,6 +341,12 @@ export class HypersphereView {
     renderer.begin(this.modelView, { ambient: 0.6 });
     renderer.draw(this.modelAxes);
     gl.viewport(0, 0, width, height);
+
+    // The rule between the two parts, one CSS pixel wide (a clear this narrow costs nothing).
+    const cssPixel = width / Math.max(1, (gl.canvas as HTMLCanvasElement).clientWidth || width);
+    gl.scissor(split, 0, Math.max(1, Math.round(cssPixel)), height);
+    gl.clearColor(0.8, 0.79, 0.76, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
     gl.disable(gl.SCISSOR_TEST);
   }
 
