@@ -1,5 +1,6 @@
+import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { defineConfig, type Plugin } from 'vite';
+import { defineConfig, minifySync, type Plugin } from 'vite';
 import { contentSecurityPolicy } from './build/csp.ts';
 import { katexFontPreload } from './build/font-preload.ts';
 import { precacheServiceWorker } from './build/precache.ts';
@@ -85,6 +86,29 @@ function katexTrimmed(): Plugin {
 }
 
 /**
+ * `public/boot.js`, which every page runs before it paints, is copied into the build as it is
+ * written, comments and all; this minifies the copy (705 → 311 bytes gzip), before the service
+ * worker's list of files is made (closeBundle). The dev server serves the readable file.
+ */
+function minifiedBoot(): Plugin {
+  let outDir = '';
+  return {
+    name: 'minified-boot',
+    apply: 'build',
+    configResolved(config) {
+      outDir = resolve(config.root, config.build.outDir);
+    },
+    writeBundle() {
+      const file = resolve(outDir, 'boot.js');
+      const { code, errors } = minifySync('boot.js', readFileSync(file, 'utf8'));
+      if (errors.length > 0)
+        this.error(`public/boot.js: ${errors.map((e) => e.message).join('; ')}`);
+      writeFileSync(file, code);
+    },
+  };
+}
+
+/**
  * `--mode test` (what `npm run test:e2e` builds) adds the end-to-end harness pages and writes to
  * dist-test/, so the deployable dist/ never holds them.
  */
@@ -97,6 +121,7 @@ export default defineConfig(({ mode }) => ({
     trailingSlash(PAGES),
     katexTrimmed(),
     katexFontPreload(),
+    minifiedBoot(),
     contentSecurityPolicy(),
     precacheServiceWorker(),
   ],
