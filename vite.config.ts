@@ -155,6 +155,15 @@ export default defineConfig(({ mode }) => ({
         codeSplitting: {
           groups: [
             { name: 'reserved-keys', test: /src\/ui\/reserved-keys\.ts$/, priority: 3 },
+            // The sphere slides' scene pieces (markers, glass, traced paths) in one file rather
+            // than two: one request and about 140 bytes gzip fewer on eleven pages, which keeps
+            // multi-key-interpolation under 40 KB; euler-interpolation, which needs only the trace,
+            // loads 0.5 KB more (35.6 KB). Below core's priority, so core keeps its modules.
+            {
+              name: 'sphere-scene',
+              test: /src\/(ui\/sphere-scene|gl\/geometry\/trace)\.ts$/,
+              priority: 0,
+            },
             {
               name: 'core',
               test: /\.[jt]s$/,
