@@ -9,6 +9,8 @@ export interface FrameInfo {
   /** Drawing-buffer size in device pixels. */
   readonly width: number;
   readonly height: number;
+  /** Drawing-buffer pixels per CSS pixel: devicePixelRatio, capped by the loop's maxPixelRatio. */
+  readonly pixelRatio: number;
   /** requestAnimationFrame's timestamp, milliseconds. */
   readonly time: number;
 }
@@ -138,7 +140,8 @@ export class FrameLoop {
     this.resize();
     const { drawingBufferWidth: width, drawingBufferHeight: height } = this.gl;
     this.gl.viewport(0, 0, width, height);
-    this.scene.draw(this.gl, { width, height, time });
+    const pixelRatio = bufferPixelRatio(this.maxPixelRatio);
+    this.scene.draw(this.gl, { width, height, pixelRatio, time });
     this.framesDrawn++;
   };
 
@@ -181,6 +184,11 @@ export class FrameLoop {
   };
 }
 
+/** Drawing-buffer pixels per CSS pixel: the device's ratio, at most `maxPixelRatio`. */
+export function bufferPixelRatio(maxPixelRatio = DEFAULT_MAX_PIXEL_RATIO): number {
+  return Math.min(window.devicePixelRatio || 1, maxPixelRatio);
+}
+
 /**
  * The drawing-buffer size for the canvas's displayed size: its exact device pixels when the browser
  * reports them (sharp at fractional ratios), scaled down to the cap; otherwise the CSS size times
@@ -192,7 +200,7 @@ export function drawingBufferSize(
   devicePixels: { readonly width: number; readonly height: number } | null = null,
 ): { width: number; height: number } {
   const dpr = window.devicePixelRatio || 1;
-  const ratio = Math.min(dpr, maxPixelRatio);
+  const ratio = bufferPixelRatio(maxPixelRatio);
   const cssWidth = canvas.clientWidth,
     cssHeight = canvas.clientHeight;
   // Trust the reported device pixels only when they agree with CSS size × ratio (emulated ratios

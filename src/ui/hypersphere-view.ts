@@ -26,6 +26,7 @@ import {
   type Vec3,
 } from '../gl/geometry';
 import { lookAtPerspective, MeshRenderer } from '../gl/renderer';
+import type { FrameInfo } from '../gl/frame';
 import { clipToBall, projectGreatArc } from '../math/hypersphere';
 import {
   greatCircleRotation,
@@ -263,11 +264,7 @@ export class HypersphereView {
     return marker;
   }
 
-  private draw(
-    gl: WebGL2RenderingContext,
-    frame: { width: number; height: number },
-    viewProjection: mat4,
-  ): void {
+  private draw(gl: WebGL2RenderingContext, frame: FrameInfo, viewProjection: mat4): void {
     const renderer = this.renderer;
     const stage = this.stage;
     if (!renderer || !stage || !this.axes || !this.airplane || !this.modelAxes) return;
@@ -343,8 +340,7 @@ export class HypersphereView {
     gl.viewport(0, 0, width, height);
 
     // The rule between the two parts, one CSS pixel wide (a clear this narrow costs nothing).
-    const cssPixel = width / Math.max(1, (gl.canvas as HTMLCanvasElement).clientWidth || width);
-    gl.scissor(split, 0, Math.max(1, Math.round(cssPixel)), height);
+    gl.scissor(split, 0, Math.max(1, Math.round(frame.pixelRatio)), height);
     gl.clearColor(0.8, 0.79, 0.76, 1);
     gl.clear(gl.COLOR_BUFFER_BIT);
     gl.disable(gl.SCISSOR_TEST);
