@@ -52,6 +52,32 @@ test.describe('rotating-points', () => {
 });
 
 test.describe('quaternion-to-matrix', () => {
+  test('the default q and a random one are unit: a rotation, on which both constructions agree', async ({
+    page,
+  }) => {
+    const problems = watchConsole(page);
+    await page.goto('./slides/quaternion-to-matrix/?lang=en');
+    for (let i = 0; i < 3; i++) {
+      await expect(page.locator('.matrix-readout .verdict')).toHaveText('✓ is a rotation');
+      await expect(page.locator('.formula-agreement')).toHaveText(
+        'Both constructions agree: largest difference between entries < 10⁻¹².',
+      );
+      await expect(page.locator('.quaternion-length')).toHaveText('|q| = 1.000000');
+      await page.getByRole('button', { name: 'Random rotation' }).click();
+    }
+    expect(problems).toEqual([]);
+  });
+
+  test('90° about x typed to four decimals: a gap of 10⁻⁵ is written as such, not as 0.0000', async ({
+    page,
+  }) => {
+    // |q|² = 2 · 0.7071² = 0.99998082: the formula and the sandwich differ by 1.918·10⁻⁵.
+    await page.goto('./slides/quaternion-to-matrix/?lang=en&q0=0.7071&q1=0.7071&q2=0&q3=0');
+    await expect(page.locator('.formula-agreement')).toHaveText(
+      'The two constructions disagree: largest difference between entries 1.9·10⁻⁵.',
+    );
+  });
+
   test('the formula matches the sandwich for a unit q, and breaks for a non-unit one', async ({
     page,
   }) => {

@@ -14,7 +14,7 @@ import { normalizeQuat, quatLength, rotateVec3Sandwich } from '../../math/quat';
 import { randomUnitQuat, seededRandom } from '../../math/random';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { formatNumber } from '../../ui/format';
+import { formatNumber, formatScientific } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
@@ -29,11 +29,14 @@ import { MatrixReadout } from '../../ui/widgets/readouts';
 const LIMIT = 100;
 const component = (value: number) => number({ default: value, min: -LIMIT, max: LIMIT });
 
-/** The default: 100° about (1, 2, 2)/3, written scalar first like the lecture. */
+/**
+ * The default: 100° about (1, 2, 2)/3, written scalar first like the lecture. Not rounded: four
+ * decimals would leave |q| a millionth off 1, and the checks would call the default no rotation.
+ */
 const START = (() => {
   const half = (100 * Math.PI) / 360;
   const s = Math.sin(half) / 3;
-  return [Math.cos(half), s, 2 * s, 2 * s].map((x) => Math.round(x * 1e4) / 1e4);
+  return [Math.cos(half), s, 2 * s, 2 * s];
 })();
 
 const STATE = defineState({
@@ -184,7 +187,7 @@ mountSlide((context) => {
   const random = actionButton({ pt: 'Rotação ao acaso', en: 'Random rotation' }, () => {
     seed = (seed + 0x9e3779b9) >>> 0;
     const q = randomUnitQuat(new Float64Array(4), seededRandom(seed));
-    set([q[3], q[0], q[1], q[2]].map((x) => Math.round((x as number) * 1e4) / 1e4));
+    set([q[3] as number, q[0] as number, q[1] as number, q[2] as number]);
   });
   const lectureForm = new Toggle(
     { pt: 'Mostrar a forma da aula (transposta)', en: 'Show the lecture’s form (transposed)' },
@@ -257,23 +260,22 @@ mountSlide((context) => {
     let gap = 0;
     for (let i = 0; i < 9; i++)
       gap = Math.max(gap, Math.abs((formula[i] as number) - (sandwich[i] as number)));
+    // A small gap in scientific notation: four decimals would print a real 10⁻⁵ as 0,0000.
+    const shownGap =
+      gap < 1e-12 ? '< 10⁻¹²' : gap < 1e-3 ? formatScientific(gap, 1) : formatNumber(gap, 4);
     agreement.classList.toggle('bad', gap > 1e-9);
-    agreement.textContent =
+    agreement.textContent = t(
       gap <= 1e-9
-        ? t(
-            {
-              pt: 'As duas construções concordam: maior diferença entre entradas {gap}.',
-              en: 'Both constructions agree: largest difference between entries {gap}.',
-            },
-            { gap: gap < 1e-12 ? '< 10⁻¹²' : formatNumber(gap, 12) },
-          )
-        : t(
-            {
-              pt: 'As duas construções discordam: maior diferença entre entradas {gap}.',
-              en: 'The two constructions disagree: largest difference between entries {gap}.',
-            },
-            { gap: formatNumber(gap, 4) },
-          );
+        ? {
+            pt: 'As duas construções concordam: maior diferença entre entradas {gap}.',
+            en: 'Both constructions agree: largest difference between entries {gap}.',
+          }
+        : {
+            pt: 'As duas construções discordam: maior diferença entre entradas {gap}.',
+            en: 'The two constructions disagree: largest difference between entries {gap}.',
+          },
+      { gap: shownGap },
+    );
     note.textContent = transposed
       ? t({
           pt: 'O slide da aula escreve esta matriz, com 2q₁q₂ + 2q₀q₃ na primeira linha: é Rᵀ (erro 3 da lista de erratas). Para girar vetores coluna use R.',
