@@ -6,7 +6,8 @@
  *   a. frame time of each demo canvas at 800×600 CSS px, devicePixelRatio 1: median over 40 frames,
  *      each forced through the stage's own render path and ended by a 1-pixel readPixels;
  *   b. draw calls while idle: counted over 2 s once the page has settled;
- *   c. navigation start → the first draw call on the page's canvas, median of 3 cold loads;
+ *   c. navigation start → the first draw call on the page's canvas, median of 3 cold loads, beside
+ *      the floor: the same for a page that draws one triangle and nothing else;
  *   d. memory: every page visited twice in one tab (live WebGL contexts, documents, JS heap after a
  *      forced GC), and 20 `<rotation-demo>` elements added and removed on one plain page.
  *
@@ -299,21 +300,26 @@ const median = (values) => {
   return sorted.length ? sorted[sorted.length >> 1] : null;
 };
 
-async function measurePage(browser, base, page) {
-  const result = { page: page.name };
-  // (c) First draw, cold: a new context (empty cache) per load.
+/** Navigation start → first draw call, in a new browser context (empty cache) for each of LOADS. */
+async function coldFirstDraws(browser, url) {
   const firsts = [];
   for (let i = 0; i < LOADS; i++) {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
     await context.addInitScript(instrument);
     const tab = await context.newPage();
-    await tab.goto(base + page.path);
+    await tab.goto(url);
     await waitForFirstDraw(tab);
     firsts.push(await tab.evaluate(() => window.__bench.firstDraw));
     await context.close();
   }
-  result.firstDrawMs = median(firsts);
-  result.firstDrawRuns = firsts;
+  return firsts;
+}
+
+async function measurePage(browser, base, page) {
+  const result = { page: page.name };
+  // (c) First draw, cold: a new context (empty cache) per load.
+  result.firstDrawRuns = await coldFirstDraws(browser, base + page.path);
+  result.firstDrawMs = median(result.firstDrawRuns);
 
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   await context.addInitScript(instrument);
@@ -428,14 +434,43 @@ const EMBED_PAGE = `<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><link rel="icon" href="/favicon.svg"><title>Embed churn (bench)</title></head>
 <body><h1>Course page</h1><script type="module" src="/rotation-demo.js"></script></body></html>`;
 
-/** Serves `/__bench/embed.html`, a plain course page that loads only the custom element. */
+/**
+ * The floor under every cold first draw: a page with nothing but a canvas, whose module makes a
+ * WebGL2 context, links one program and draws one triangle. What it takes is the browser's (a new
+ * renderer, its GPU channel, SwiftShader's first context), which no slide can go below.
+ */
+const FLOOR_PAGE = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><link rel="icon" href="/favicon.svg"><title>Floor (bench)</title></head>
+<body><canvas width="800" height="600"></canvas><script type="module" src="/__bench/floor.js"></script></body></html>`;
+const FLOOR_SCRIPT = `const gl = document.querySelector('canvas').getContext('webgl2');
+const program = gl.createProgram();
+for (const [type, source] of [
+  [gl.VERTEX_SHADER, 'void main() { gl_Position = vec4(float(gl_VertexID % 2), float(gl_VertexID / 2), 0.0, 1.0); }'],
+  [gl.FRAGMENT_SHADER, 'precision mediump float; out vec4 color; void main() { color = vec4(1.0); }'],
+]) {
+  const shader = gl.createShader(type);
+  gl.shaderSource(shader, '#version 300 es\\n' + source);
+  gl.compileShader(shader);
+  gl.attachShader(program, shader);
+}
+gl.linkProgram(program);
+gl.useProgram(program);
+gl.drawArrays(gl.TRIANGLES, 0, 3);`;
+
+/** Serves the bench's own pages: `embed.html` (a plain course page that loads only the custom element) and the floor. */
+const BENCH_FILES = {
+  '/__bench/embed.html': ['text/html', EMBED_PAGE],
+  '/__bench/floor.html': ['text/html', FLOOR_PAGE],
+  '/__bench/floor.js': ['text/javascript', FLOOR_SCRIPT],
+};
 const benchPages = {
   name: 'bench-pages',
   configurePreviewServer(server) {
     server.middlewares.use((req, res, next) => {
-      if (req.url !== '/__bench/embed.html') return next();
-      res.setHeader('Content-Type', 'text/html; charset=utf-8');
-      res.end(EMBED_PAGE);
+      const file = BENCH_FILES[req.url];
+      if (!file) return next();
+      res.setHeader('Content-Type', `${file[0]}; charset=utf-8`);
+      res.end(file[1]);
     });
   },
 };
@@ -444,7 +479,7 @@ const f = (value, digits = 1) =>
   value === null || value === undefined ? '—' : value.toFixed(digits);
 const ok = (pass) => (pass ? 'yes' : '**no**');
 
-function report(rows, walk, churn) {
+function report(rows, walk, churn, floor) {
   const lines = [];
   lines.push(
     '| page | canvases | frame median (ms) | batches (ms) | JS (ms) | triangles | draws/frame | idle draws (2 s) | autoplay (ms) | first draw (ms) | pass |',
@@ -471,6 +506,14 @@ function report(rows, walk, churn) {
     if (miss.length) failures.push(`${row.page}: ${miss.join(', ')}`);
     lines.push(
       `| ${row.page} | ${row.canvases.length} | ${f(row.frameMs, 2)} | ${batches} | ${f(worst?.scriptMs, 2)} | ${row.triangles} | ${draws} | ${row.idleDraws} | ${row.settleMs === null ? 'never stops' : row.settleMs < 500 ? '—' : row.settleMs} | ${f(row.firstDrawMs, 0)} | ${miss.length ? `**${miss.join(', ')}**` : 'yes'} |`,
+    );
+  }
+  if (floor) {
+    lines.push(
+      '',
+      `Floor, cold: a page that only draws one triangle (\`/__bench/floor.html\`) reaches its first ` +
+        `draw in ${f(median(floor), 0)} ms (${floor.map((ms) => f(ms, 0)).join(', ')}); no page's ` +
+        'cold first draw can be quicker.',
     );
   }
   const [first, second] = walk;
@@ -527,8 +570,10 @@ async function main() {
   const browser = await launchChromium([], gpu);
   let rows = [],
     walk = [[], []],
-    churn = null;
+    churn = null,
+    floor;
   try {
+    floor = await coldFirstDraws(browser, `${base}__bench/floor.html`);
     for (const page of pages) {
       const row = await measurePage(browser, base, page);
       rows.push(row);
@@ -545,13 +590,17 @@ async function main() {
     await new Promise((done) => server.httpServer.close(() => done()));
   }
 
-  const { table, failures } = report(rows, walk, churn);
+  const { table, failures } = report(rows, walk, churn, floor);
   console.log(`Graphics: --gpu ${gpu}\n`);
   console.log(table);
   mkdirSync(resolve(root, 'bench/results'), { recursive: true });
   writeFileSync(
     resolve(root, 'bench/results/demos.json'),
-    JSON.stringify({ targets: TARGETS, gpu, pages: rows, walk, churn }, null, 2) + '\n',
+    JSON.stringify(
+      { targets: TARGETS, gpu, floorFirstDrawRuns: floor, pages: rows, walk, churn },
+      null,
+      2,
+    ) + '\n',
   );
   if (failures.length) {
     console.log(`\nMissed: ${failures.join('; ')}`);
