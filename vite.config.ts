@@ -3,6 +3,7 @@ import { resolve } from 'node:path';
 import { defineConfig, minifySync, type Plugin } from 'vite';
 import { contentSecurityPolicy } from './build/csp.ts';
 import { katexFontPreload } from './build/font-preload.ts';
+import { katexTrimmed, slideTextClasses } from './build/katex-css.ts';
 import { precacheServiceWorker } from './build/precache.ts';
 import { slidePages } from './build/slide-pages.ts';
 import { slideText } from './build/slide-text.ts';
@@ -35,52 +36,6 @@ function trailingSlash(folders: readonly string[]): Plugin {
         res.setHeader('Location', `${path}/${query ? `?${query}` : ''}`);
         res.end();
       });
-    },
-  };
-}
-
-/** KaTeX font families no formula of the lesson uses, and the classes that would ask for them. */
-const UNUSED_KATEX_FONTS: Readonly<Record<string, string>> = {
-  KaTeX_Caligraphic: 'mathcal',
-  KaTeX_Fraktur: 'mathfrak',
-  KaTeX_SansSerif: 'mathsf',
-  KaTeX_Script: 'mathscr',
-  KaTeX_Typewriter: 'mathtt',
-};
-
-/**
- * KaTeX's style sheet, every slide loads it, trimmed to what the lesson uses: each font only as
- * woff2 (every browser the site supports reads it; the woff and ttf copies cost about 0.5 KB gzip
- * once their URLs are hashed), and no @font-face for the families of UNUSED_KATEX_FONTS (about
- * 1 KB more). The trim happens before Vite resolves the URLs, so the dropped files are not built
- * either. If a formula starts using one of those families, the build fails and says which.
- */
-function katexTrimmed(): Plugin {
-  const dropped = Object.keys(UNUSED_KATEX_FONTS).join('|');
-  return {
-    name: 'katex-trimmed',
-    enforce: 'pre',
-    transform(code, id) {
-      if (!/[\\/]katex[\\/]dist[\\/]katex(\.min)?\.css$/.test(id.split('?')[0] ?? '')) return null;
-      return code
-        .replace(
-          new RegExp(`@font-face\\{[^}]*font-family:\\s*"?(?:${dropped})"?[;}][^}]*\\}?`, 'g'),
-          '',
-        )
-        .replace(/,\s*url\([^)]*\.(?:woff|ttf)\)\s*format\("(?:woff|truetype)"\)/g, '');
-    },
-    writeBundle(_options, bundle) {
-      for (const file of Object.values(bundle)) {
-        if (file.type !== 'asset' || !file.fileName.endsWith('.html')) continue;
-        const html = String(file.source);
-        for (const [family, className] of Object.entries(UNUSED_KATEX_FONTS)) {
-          if (new RegExp(`class="[^"]*\\b${className}\\b`).test(html)) {
-            this.error(
-              `${file.fileName} uses \\${className} (${family}): remove it from UNUSED_KATEX_FONTS in vite.config.ts`,
-            );
-          }
-        }
-      }
     },
   };
 }
@@ -119,7 +74,7 @@ export default defineConfig(({ mode }) => ({
     slidePages(root),
     slideText(),
     trailingSlash(PAGES),
-    katexTrimmed(),
+    katexTrimmed(() => slideTextClasses(root)),
     katexFontPreload(),
     minifiedBoot(),
     contentSecurityPolicy(),
