@@ -5,6 +5,12 @@
 import type { mat3, quat, ReadonlyMat3 } from 'gl-matrix';
 import { mat3FromQuat } from './quat';
 
+/**
+ * Both ‖RRᵀ − I‖ and |det R − 1| under this: a rotation up to the rounding of typed or pasted
+ * values (four decimals leave errors of about 10⁻⁴).
+ */
+export const ROTATION_TOLERANCE = 1e-3;
+
 /** ‖RRᵀ − I‖ (Frobenius norm): 0 for a rotation (or any orthogonal matrix). */
 export function orthogonalityError(m: ReadonlyMat3): number {
   let sum = 0;

@@ -261,7 +261,7 @@ export const slides: readonly Slide[] = [
     part: 'quaternions',
     title: { pt: 'Quatérnios e rotações', en: 'Quaternions and rotations' },
     summary: {
-      pt: 'Giro de θ em torno do eixo a: q = ⟨cos θ/2, a sen θ/2⟩. Componha duas rotações, q₂q₁, e troque a ordem.',
+      pt: 'Giro de θ em torno do eixo a: q = ⟨cos θ/2, a sin θ/2⟩. Componha duas rotações, q₂q₁, e troque a ordem.',
       en: 'A turn by θ about the axis a: q = ⟨cos θ/2, a sin θ/2⟩. Compose two rotations, q₂q₁, and swap the order.',
     },
   },

@@ -88,6 +88,11 @@ export function formatScientific(
   return `${formatNumber(Number(mantissa), digits, language)}·10${superscript(Number(exponent))}`;
 }
 
+/** A size that may be tiny (an error, a gap): under 10⁻³ in scientific notation, else 4 decimals. */
+export function formatSmall(value: number, language: Language = getLanguage()): string {
+  return value < 1e-3 ? formatScientific(value, 1, language) : formatNumber(value, 4, language);
+}
+
 export function radiansToUnits(radians: number, units: AngleUnits = getUnits()): number {
   return units === 'deg' ? (radians * 180) / Math.PI : radians;
 }

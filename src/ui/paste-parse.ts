@@ -6,16 +6,15 @@
  *
  * Separators: spaces, tabs, newlines, `,` `;` and brackets `[] {} ()`. Numbers: `1`, `-0.5`, `.5`,
  * `1.`, `1e-3`, and the typographic minus `−` (U+2212, as the lesson's formulas print it). Decimal
- * commas are not supported (`0,5` is the two numbers 0 and 5); text that looks like it uses them is
- * refused with a message saying so.
+ * commas are read where they cannot be separators: numbers split by semicolons, as the lesson's
+ * pt-BR readouts write them (`(0,694; −0,329; 0,537; −0,350)`), with no decimal point in the text
+ * and at most one comma, between two digits, in each piece. Elsewhere `0,5` is the two numbers 0
+ * and 5, and text that looks like it uses decimal commas is refused with a message saying so.
  */
-import { determinant, orthogonalityError } from '../math/matrix';
+import { determinant, orthogonalityError, ROTATION_TOLERANCE } from '../math/matrix';
 import type { Bilingual } from './bilingual';
 
 export type { Bilingual };
-
-/** Both ‖RRᵀ − I‖ and |det R − 1| at most this: a rotation (pasted values are often rounded). */
-export const ROTATION_TOLERANCE = 1e-3;
 
 export type QuaternionOrder = 'xyzw' | 'wxyz' | 'ambiguous';
 
@@ -412,7 +411,21 @@ export function parseRotationText(text: string): PasteResult {
   }
 }
 
-function parse(text: string): PasteResult {
+/** `text` with its decimal commas made points, when it is written that way (module comment). */
+function withDecimalPoints(text: string): string {
+  if (!text.includes(';') || /\d\.|\.\d/.test(text)) return text;
+  const pieces = text.split(/[;\n]/);
+  const decimal = /(?<=\d),(?=\d)/g;
+  const commas = (piece: string) => piece.split(',').length - 1;
+  const decimalOnly = pieces.every(
+    (piece) => commas(piece) <= 1 && commas(piece) === (piece.match(decimal)?.length ?? 0),
+  );
+  return decimalOnly ? text.replace(decimal, '.') : text;
+}
+
+function parse(original: string): PasteResult {
+  // Same length: the positions in messages still point into what was pasted.
+  const text = withDecimalPoints(original);
   const { numbers, bad, labelError } = scan(text);
   const found = numbers.length;
   if (bad) {

@@ -10,12 +10,7 @@ export type { Bilingual };
 
 export const STRINGS = {
   lessonTitle: { pt: 'Rotações e quatérnios', en: 'Rotations and quaternions' },
-  contents: { pt: 'Conteúdo', en: 'Contents' },
-  slideOf: { pt: 'Slide {n} de {total}', en: 'Slide {n} of {total}' },
-  previous: { pt: 'Anterior', en: 'Previous' },
   next: { pt: 'Próximo', en: 'Next' },
-  language: { pt: 'Idioma', en: 'Language' },
-  angleUnits: { pt: 'Ângulos em', en: 'Angles in' },
   degrees: { pt: 'graus', en: 'degrees' },
   radians: { pt: 'radianos', en: 'radians' },
   copyLink: { pt: 'Copiar link', en: 'Copy link' },
@@ -37,10 +32,7 @@ export const STRINGS = {
   openLesson: { pt: 'Abrir na aula completa', en: 'Open in the full lesson' },
   play: { pt: 'Animar', en: 'Play' },
   pause: { pt: 'Pausar', en: 'Pause' },
-  reset: { pt: 'Recomeçar', en: 'Reset' },
   demo: { pt: 'Demonstração', en: 'Demo' },
-  readouts: { pt: 'Valores', en: 'Readouts' },
-  controls: { pt: 'Controles', en: 'Controls' },
   urlNotice: {
     pt: 'Alguns parâmetros do endereço foram ajustados:',
     en: 'Some parameters in the address were adjusted:',
@@ -50,11 +42,14 @@ export const STRINGS = {
     pt: 'Ordem da aula: q0 (escalar); q1, q2, q3 (vetor)',
     en: 'Lecture order: q0 (scalar); q1, q2, q3 (vector)',
   },
-  orthogonal: { pt: 'R Rᵀ = I', en: 'R Rᵀ = I' },
   orthogonalityError: { pt: '‖R Rᵀ − I‖ = {value}', en: '‖R Rᵀ − I‖ = {value}' },
   determinant: { pt: 'det R = {value}', en: 'det R = {value}' },
   isRotation: { pt: 'é uma rotação', en: 'is a rotation' },
   notRotation: { pt: 'não é uma rotação', en: 'is not a rotation' },
+  roundedRotation: {
+    pt: 'uma rotação, a menos do arredondamento',
+    en: 'a rotation, up to rounding',
+  },
   dragHint: {
     pt: 'Arraste para girar a câmera; use os controles ou o teclado para o resto.',
     en: 'Drag to orbit the camera; use the controls or the keyboard for the rest.',

@@ -108,7 +108,8 @@ type NumberRead = { readonly ok: true; readonly value: number } | { readonly ok:
 
 /** A finite number in plain or exponent notation (surrounding spaces allowed), -0 read as 0. */
 function readNumber(raw: string): NumberRead {
-  const text = raw.trim();
+  // The typographic minus too, as the lesson prints its numbers (−45).
+  const text = raw.trim().replace(/\u2212/g, '-');
   if (!NUMBER.test(text)) return { ok: false };
   const value = Number(text);
   return Number.isFinite(value) ? { ok: true, value: value + 0 } : { ok: false };
@@ -196,11 +197,15 @@ function invalid(
           en: ' Use a dot as the decimal separator (1.5, not 1,5).',
         }
       : { pt: '', en: '' });
+  // The default in the address's own syntax, its long decimals cut to 6 significant digits.
+  const shownDefault = fallback.replace(/\d*\.\d{7,}/g, (x) =>
+    String(Number(Number(x).toPrecision(6))),
+  );
   return {
     ok: false,
     message: {
-      pt: `${head.pt}: esperava ${expected.pt}. Usei o valor padrão (${fallback}).${hint.pt}`,
-      en: `${head.en}: expected ${expected.en}. Using the default (${fallback}).${hint.en}`,
+      pt: `${head.pt}: esperava ${expected.pt}. Usei o valor padrão (${shownDefault}).${hint.pt}`,
+      en: `${head.en}: expected ${expected.en}. Using the default (${shownDefault}).${hint.en}`,
     },
   };
 }
@@ -751,8 +756,8 @@ export function list<T>(
     const fallback = format(fallbackItems);
     if (parts.length < minCount || parts.length > maxCount)
       return invalid(raw, key, expected, fallback, {
-        pt: ` Havia ${parts.length}.`,
-        en: ` There were ${parts.length}.`,
+        pt: ` O valor tinha ${parts.length} ${parts.length === 1 ? 'item' : 'itens'}.`,
+        en: ` It had ${parts.length} ${parts.length === 1 ? 'item' : 'items'}.`,
       });
     const items: T[] = [];
     let note: { kind: 'clamped' | 'normalized'; message: Bilingual } | null = null;

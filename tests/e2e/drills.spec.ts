@@ -320,6 +320,19 @@ function layoutFaults(): string[] {
         faults.push(`${name(regions[i]!)} (${size(a)}) overlaps ${name(regions[j]!)} (${size(b)})`);
     }
   }
+  // Present mode's way out covers none of the slide's controls, canvas or readouts.
+  const exit = document.querySelector('.leave-present');
+  if (exit && shown(exit)) {
+    const e = exit.getBoundingClientRect();
+    for (const element of document.querySelectorAll(
+      'main button, main input, main select, main .stage-canvas, main .demo-readouts *',
+    )) {
+      if (!shown(element)) continue;
+      const r = element.getBoundingClientRect();
+      if (r.left < e.right && r.right > e.left && r.top < e.bottom && r.bottom > e.top)
+        faults.push(`the present mode's exit (${size(e)}) covers ${name(element)} (${size(r)})`);
+    }
+  }
   return faults;
 }
 
@@ -347,6 +360,10 @@ test.describe('layout', () => {
       await page.keyboard.press('f');
       await expect(page.locator('html')).toHaveClass(/presenting/);
       await expect.poll(() => page.evaluate(layoutFaults), { message: 'present mode' }).toEqual([]);
+      await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+      await expect
+        .poll(() => page.evaluate(layoutFaults), { message: 'present mode, scrolled down' })
+        .toEqual([]);
     });
   }
 });

@@ -68,14 +68,37 @@ test.describe('quaternion-to-matrix', () => {
     expect(problems).toEqual([]);
   });
 
-  test('90° about x typed to four decimals: a gap of 10⁻⁵ is written as such, not as 0.0000', async ({
+  test('typed to four decimals, 90° about x is a rotation up to rounding, and says how far off', async ({
     page,
   }) => {
     // |q|² = 2 · 0.7071² = 0.99998082: the formula and the sandwich differ by 1.918·10⁻⁵.
     await page.goto('./slides/quaternion-to-matrix/?lang=en&q0=0.7071&q1=0.7071&q2=0&q3=0');
     await expect(page.locator('.formula-agreement')).toHaveText(
-      'The two constructions disagree: largest difference between entries 1.9·10⁻⁵.',
+      'Both constructions agree up to the rounding of |q|: largest difference between entries 1.9·10⁻⁵.',
     );
+    await expect(page.locator('.formula-agreement')).not.toHaveClass(/\bbad\b/);
+    await expect(page.locator('.matrix-readout .verdict')).toHaveText(
+      '≈ a rotation, up to rounding',
+    );
+    await expect(page.locator('.quaternion-length')).toHaveText('|q| = 0.999990');
+    await expect(page.locator('.quaternion-length')).not.toHaveClass(/\bbad\b/);
+    await expect(page.locator('.unit-warning')).toContainText(
+      'Nearly 1, as close as four decimals allow',
+    );
+    await page.getByRole('button', { name: 'Normalize q' }).click();
+    await expect(page.locator('.matrix-readout .verdict')).toHaveText('✓ is a rotation');
+    await expect(page.locator('.unit-warning')).toBeHidden();
+  });
+
+  test('q = 2: the formula still gives the identity, and the warning says why', async ({
+    page,
+  }) => {
+    await page.goto('./slides/quaternion-to-matrix/?lang=en&q0=2&q1=0&q2=0&q3=0');
+    await expect(page.locator('.matrix-readout .verdict')).toHaveText('✓ is a rotation');
+    await expect(page.locator('.unit-warning')).toContainText(
+      'Here it still gives the identity only because the vector part is zero',
+    );
+    await expect(page.locator('.unit-warning')).toHaveClass(/\bbad\b/);
   });
 
   test('the formula matches the sandwich for a unit q, and breaks for a non-unit one', async ({
@@ -133,9 +156,16 @@ test.describe('quaternion-to-axis-angle', () => {
     // The acos row is flagged (relative error above 10⁻³), the atan2 row is not.
     await expect(page.locator('.by-acos')).toHaveClass(/failing/);
     await expect(page.locator('.by-atan2')).not.toHaveClass(/failing/);
+    await expect(page.locator('.recovery-verdict')).toHaveText(
+      /^acos is losing precision: a relative error of 0\.0\d+, against \S+·10⁻\S+ with atan2\.$/,
+    );
+    await expect(page.locator('.q0-gap')).toContainText('rounding eats those digits');
     await page.getByRole('button', { name: 'θ = π' }).click();
     await expect(page.locator('.recovery-verdict')).toHaveText(
       'At this angle both formulas agree.',
+    );
+    await expect(page.locator('.q0-gap')).toHaveText(
+      '1 − q₀ = 1.0000: with q₀ far from ±1, acos loses no digits.',
     );
     await expect(page).toHaveURL(/theta=3\.14159/);
   });

@@ -223,11 +223,14 @@ test.describe('unit-quaternions', () => {
       const qAxis = pointFromLongitudeLatitude(new Float64Array(3), deg(30), deg(20));
       const p = quatFromAxisAngle(new Float64Array(4), [0, 0, 1], deg(60));
       const q = quatFromAxisAngle(new Float64Array(4), qAxis, deg(Number(params.get('qa'))));
-      if (params.get('neg') === '1') for (let i = 0; i < 4; i++) q[i] = -q[i]!;
+      const negated = params.get('neg') === '1';
+      if (negated) for (let i = 0; i < 4; i++) q[i] = -q[i]!;
+      // With −q chosen the readouts name it: p · (−q).
+      const used = negated ? '(−q)' : 'q';
       const phi = angle4D(p, q);
       const theta = rotationAngleBetween(p, q);
       await expect(page.locator('.demo-readouts')).toContainText(
-        `φ = arccos(p · q) = ${degrees(phi)}`,
+        `φ = arccos(p · ${used}) = ${degrees(phi)}`,
       );
       const rotation = page.locator('.demo-readouts .big-readout');
       await expect(rotation).toContainText(`θ = ${degrees(theta)}`);
@@ -235,7 +238,11 @@ test.describe('unit-quaternions', () => {
       await expect(rotation).toContainText(`2 × ${degrees(nearer)}`);
       expect(Math.abs(theta - 2 * nearer)).toBeLessThan(1e-12);
       await expect(page.locator('.demo-readouts')).toContainText(
-        negative ? 'p · q < 0: −q is nearer to p' : 'p · q ≥ 0: q is already the nearer',
+        negated
+          ? 'p · (−q) < 0: q is nearer to p'
+          : negative
+            ? 'p · q < 0: −q is nearer to p'
+            : 'p · q ≥ 0: q is already the nearer',
       );
     });
   }
@@ -248,7 +255,9 @@ test.describe('unit-quaternions', () => {
     const before = await rotation.innerText();
     await page.getByRole('button', { name: 'Use −q instead of q (same rotation)' }).click();
     await expect(page).toHaveURL(/neg=1/);
-    await expect(page.locator('.demo-readouts')).toContainText('φ = arccos(p · q) = 112.9°');
+    // The readouts now name the quaternion they use −q.
+    await expect(page.locator('.demo-readouts')).toContainText('φ = arccos(p · (−q)) = 112.9°');
+    await expect(page.locator('.demo-readouts')).toContainText('p · (−q) < 0: q is nearer to p.');
     await expect(rotation).toHaveText(before);
   });
 });

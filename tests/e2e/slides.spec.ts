@@ -262,7 +262,32 @@ test.describe('representations: every field edits the one orientation', () => {
     await read.click();
     await expect(box).toHaveAttribute('aria-invalid', 'true');
     await expect(page.locator('.paste-result')).not.toBeEmpty();
+    // Numbers copied from the lesson's pt-BR readouts: decimal commas, split by semicolons.
+    await box.fill('(0,7071; 0,7071; 0; 0)');
+    await read.click();
+    await expect(box).not.toHaveAttribute('aria-invalid', 'true');
+    await expect(fields(page, 'angle-field').first()).toHaveValue('90,00');
   });
+});
+
+test('rotation-matrices: a refused entry’s message goes once the entries are numbers again', async ({
+  page,
+}) => {
+  await openSlide(page, 'rotation-matrices');
+  const error = page.locator('.matrix-fields .field-error');
+  const r11 = page.locator('.matrix-fields input').first();
+  await r11.fill('9999');
+  await r11.press('Enter');
+  await expect(error).toHaveText('Use entradas entre −100 e 100.');
+  await r11.fill('0,5');
+  await r11.press('Enter');
+  await expect(error).toBeHidden();
+  await r11.fill('abc');
+  await r11.press('Enter');
+  await expect(error).toContainText('Cada campo precisa de um número');
+  await page.getByRole('button', { name: 'Rotação mais próxima' }).click();
+  await expect(error).toBeHidden();
+  await expect(page.locator('.matrix-readout .verdict')).toHaveText('✓ é uma rotação');
 });
 
 test('rotation-matrices: an edited entry breaks the rotation, the nearest rotation repairs it', async ({

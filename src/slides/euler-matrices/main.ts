@@ -63,11 +63,11 @@ const kind = (seq: EulerSequence): Bilingual =>
     : { pt: 'extrínseca: eixos do mundo', en: 'extrinsic: world axes' };
 
 const COLUMN_LEGEND: Bilingual = {
-  pt: 'cₖ = cos θₖ e sₖ = sen θₖ; o fator da direita é o primeiro a agir sobre o vetor.',
+  pt: 'cₖ = cos θₖ e sₖ = sin θₖ; o fator da direita é o primeiro a agir sobre o vetor.',
   en: 'cₖ = cos θₖ and sₖ = sin θₖ; the rightmost factor is the first to act on the vector.',
 };
 const ROW_LEGEND: Bilingual = {
-  pt: 'cₖ = cos θₖ e sₖ = sen θₖ; com vetores linha o fator da esquerda é o primeiro a agir.',
+  pt: 'cₖ = cos θₖ e sₖ = sin θₖ; com vetores linha o fator da esquerda é o primeiro a agir.',
   en: 'cₖ = cos θₖ and sₖ = sin θₖ; with row vectors the leftmost factor is the first to act.',
 };
 

@@ -14,7 +14,7 @@ import { MeshRenderer } from '../../gl/renderer';
 import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { formatNumber } from '../../ui/format';
+import { formatNumber, formatScientific } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { getLanguage, onPreferencesChange } from '../../ui/preferences';
 import { formatVector } from '../../ui/quaternion-text';
@@ -616,10 +616,10 @@ function createExerciseDemo(context: DemoContext) {
   function renderGrade(): void {
     const title = heading({ pt: 'Avaliação', en: 'Grade' });
     if (!grade) {
-      gradeBox.replaceChildren(
-        title,
-        h('p', {}, t(gradeNote ?? { pt: 'Ainda não avaliado.', en: 'Not graded yet.' })),
-      );
+      const note = t(gradeNote ?? { pt: 'Ainda não avaliado.', en: 'Not graded yet.' });
+      gradeBox.replaceChildren(title, h('p', {}, note));
+      // The announcer would otherwise still hold the last verdict, which no longer stands.
+      if (gradeNote) context.announce(note);
       return;
     }
     const g = grade;
@@ -689,7 +689,7 @@ function createExerciseDemo(context: DemoContext) {
           row({ pt: 'gl_Position obtido', en: 'gl_Position got' }, vec(w.got)),
           row(
             { pt: 'erro', en: 'error' },
-            Number.isFinite(w.error) ? w.error.toExponential(1) : '∞',
+            Number.isFinite(w.error) ? formatScientific(w.error, 1) : '∞',
           ),
         ),
       ),
@@ -708,12 +708,20 @@ function createExerciseDemo(context: DemoContext) {
         'ul',
         { className: 'exercise-poses' },
         ...poses.map(({ c, got }) => {
+          const expected = kit?.expectedRotation(c.q, c.v);
           const right =
-            kit !== null && kit.positionError(got, kit.expectedRotation(c.q, c.v)) <= kit.TOLERANCE;
+            kit !== null &&
+            expected !== undefined &&
+            kit.positionError(got, expected) <= kit.TOLERANCE;
+          // A wrong pose says what it should have been.
+          const should =
+            right || expected === undefined
+              ? ''
+              : t({ pt: '; esperado {v}', en: '; expected {v}' }, { v: vec(expected) });
           return h(
             'li',
             { className: right ? 'good' : 'bad' },
-            `${right ? '✓' : '✗'} ${c.name ?? ''}, v = ${vec(c.v)} → ${vec(got.slice(0, 3))}`,
+            `${right ? '✓' : '✗'} ${c.name ?? ''}, v = ${vec(c.v)} → ${vec(got.slice(0, 3))}${should}`,
           );
         }),
       ),

@@ -331,10 +331,7 @@ mountSlide((context) => {
       const n = i === 0 ? '₁' : '₂';
       const half = formatAngle((thetas[i] as number) / 2);
       (formulas[i] as HTMLElement).textContent =
-        `q${n} = ⟨cos ${half}, a${n} sen ${half}⟩, a${n} = ${formatVector(axes[i] as Float64Array)}`.replace(
-          ' sen ',
-          t({ pt: ' sen ', en: ' sin ' }),
-        );
+        `q${n} = ⟨cos ${half}, a${n} sin ${half}⟩, a${n} = ${formatVector(axes[i] as Float64Array)}`;
     });
     units.textContent = t(
       {

@@ -171,7 +171,7 @@ mountSlide((context) => {
 
   // ——— Readouts ———
   const qLine = h('p', { className: 'readout-line recovered-q' });
-  const q0Line = h('p', { className: 'readout-line' });
+  const q0Line = h('p', { className: 'readout-line q0-gap' });
   const table = h('table', { className: 'recovery-table' });
   const verdict = h('p', { className: 'readout-line recovery-verdict' });
 
@@ -227,13 +227,29 @@ mountSlide((context) => {
       { q: formatQuaternion(q, 6), theta: scientific(values.theta) },
     );
     const gap = 1 - (q[3] as number);
-    q0Line.textContent = t(
-      {
-        pt: '1 − q₀ = {gap}: é o que sobra para o acos, e o arredondamento come esses dígitos.',
-        en: '1 − q₀ = {gap}: all that acos has to work with, and rounding eats those digits.',
-      },
-      { gap: scientific(Math.abs(gap)) + (gap < 0 ? ' (q₀ > 1)' : '') },
-    );
+    // acos is ill-conditioned only next to q₀ = ±1 (θ near 0 or 2π): say so only there.
+    const toMinusOne = 1 + (q[3] as number);
+    q0Line.textContent =
+      toMinusOne < 1e-3
+        ? t(
+            {
+              pt: '1 + q₀ = {gap}: é o que separa q₀ de −1 para o acos, e o arredondamento come esses dígitos.',
+              en: '1 + q₀ = {gap}: all that keeps q₀ from −1 for acos, and rounding eats those digits.',
+            },
+            { gap: scientific(Math.abs(toMinusOne)) },
+          )
+        : t(
+            gap < 1e-3
+              ? {
+                  pt: '1 − q₀ = {gap}: é o que sobra para o acos, e o arredondamento come esses dígitos.',
+                  en: '1 − q₀ = {gap}: all that acos has to work with, and rounding eats those digits.',
+                }
+              : {
+                  pt: '1 − q₀ = {gap}: com q₀ longe de ±1, o acos não perde dígitos.',
+                  en: '1 − q₀ = {gap}: with q₀ far from ±1, acos loses no digits.',
+                },
+            { gap: scientific(Math.abs(gap)) + (gap < 0 ? ' (q₀ > 1)' : '') },
+          );
     table.replaceChildren(
       h(
         'thead',
@@ -269,10 +285,10 @@ mountSlide((context) => {
         : acosError > 100 * Math.max(atanError, 1e-16)
           ? t(
               {
-                pt: 'acos perde precisão: erro {ratio} vezes maior que o de atan2.',
-                en: 'acos is losing precision: an error {ratio} times larger than atan2’s.',
+                pt: 'acos perde precisão: erro relativo de {acos}, contra {atan2} com atan2.',
+                en: 'acos is losing precision: a relative error of {acos}, against {atan2} with atan2.',
               },
-              { ratio: scientific(acosError / Math.max(atanError, Number.EPSILON)) },
+              { acos: scientific(acosError), atan2: scientific(atanError) },
             )
           : t({
               pt: 'Com este ângulo as duas fórmulas concordam.',

@@ -10,11 +10,12 @@ import { mat4 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAxes, createAxisLines, createCube } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
+import { ROTATION_TOLERANCE } from '../../math/matrix';
 import { normalizeQuat, quatLength, rotateVec3Sandwich } from '../../math/quat';
 import { randomUnitQuat, seededRandom } from '../../math/random';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { formatNumber, formatScientific } from '../../ui/format';
+import { formatNumber, formatSmall } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
@@ -88,6 +89,16 @@ const rowsOf = (m: ArrayLike<number>, transpose: boolean, digits = 3) =>
 const NOT_UNIT: Bilingual = {
   pt: '|q| = {length} ≠ 1: a fórmula supõe um quatérnio unitário e já não dá uma rotação (o cubo deforma). O sanduíche q v q⁻¹ continua sendo uma rotação.',
   en: '|q| = {length} ≠ 1: the formula assumes a unit quaternion and no longer gives a rotation (the cube deforms). The sandwich q v q⁻¹ is still a rotation.',
+};
+/** q = (q₀, 0, 0, 0): every term of the formula that holds q₀ also holds a vector component. */
+const SCALAR_ONLY: Bilingual = {
+  pt: '|q| = {length} ≠ 1: a fórmula supõe um quatérnio unitário. Aqui ela ainda dá a identidade só porque a parte vetorial é nula, e todo termo com q₀ a multiplica; com qualquer parte vetorial o cubo deforma. O sanduíche q v q⁻¹ é sempre uma rotação.',
+  en: '|q| = {length} ≠ 1: the formula assumes a unit quaternion. Here it still gives the identity only because the vector part is zero, and every term with q₀ multiplies it; with any vector part the cube deforms. The sandwich q v q⁻¹ is always a rotation.',
+};
+/** Typed to four decimals, a unit quaternion is only nearly unit. */
+const NEARLY_UNIT: Bilingual = {
+  pt: 'Quase 1, o que quatro casas decimais permitem: a matriz da fórmula fica a menos de 10⁻³ de uma rotação. “Normalizar q” a torna exata.',
+  en: 'Nearly 1, as close as four decimals allow: the formula’s matrix is within 10⁻³ of a rotation. “Normalize q” makes it exact.',
 };
 
 mountSlide((context) => {
@@ -210,9 +221,9 @@ mountSlide((context) => {
   const note = h('p', { className: 'formula-note' });
 
   // ——— Readouts ———
-  const checks = new MatrixReadout(3);
+  const checks = new MatrixReadout(3, { rounding: ROTATION_TOLERANCE });
   const lengthLine = h('p', { className: 'readout-line quaternion-length' });
-  const unitWarning = h('p', { className: 'readout-line bad', hidden: true });
+  const unitWarning = h('p', { className: 'readout-line unit-warning', hidden: true });
 
   function changed(typed = false): void {
     url.save();
@@ -260,21 +271,30 @@ mountSlide((context) => {
     let gap = 0;
     for (let i = 0; i < 9; i++)
       gap = Math.max(gap, Math.abs((formula[i] as number) - (sandwich[i] as number)));
-    // A small gap in scientific notation: four decimals would print a real 10⁻⁵ as 0,0000.
-    const shownGap =
-      gap < 1e-12 ? '< 10⁻¹²' : gap < 1e-3 ? formatScientific(gap, 1) : formatNumber(gap, 4);
-    agreement.classList.toggle('bad', gap > 1e-9);
+    const length = quatLength(q);
+    const unit = Math.abs(length - 1) < 1e-6;
+    // Within what typed, rounded components allow (the paste box's tolerance).
+    const nearlyUnit = Math.abs(length - 1) < ROTATION_TOLERANCE;
+    const agree = gap <= 1e-9;
+    const roundingOnly = !agree && nearlyUnit && gap < ROTATION_TOLERANCE;
+    agreement.classList.toggle('bad', !agree && !roundingOnly);
     agreement.textContent = t(
-      gap <= 1e-9
+      agree
         ? {
             pt: 'As duas construções concordam: maior diferença entre entradas {gap}.',
             en: 'Both constructions agree: largest difference between entries {gap}.',
           }
-        : {
-            pt: 'As duas construções discordam: maior diferença entre entradas {gap}.',
-            en: 'The two constructions disagree: largest difference between entries {gap}.',
-          },
-      { gap: shownGap },
+        : roundingOnly
+          ? {
+              pt: 'As duas construções concordam a menos do arredondamento de |q|: maior diferença entre entradas {gap}.',
+              en: 'Both constructions agree up to the rounding of |q|: largest difference between entries {gap}.',
+            }
+          : {
+              pt: 'As duas construções discordam: maior diferença entre entradas {gap}.',
+              en: 'The two constructions disagree: largest difference between entries {gap}.',
+            },
+      // A small gap in scientific notation: four decimals would print a real 10⁻⁵ as 0,0000.
+      { gap: gap < 1e-12 ? '< 10⁻¹²' : formatSmall(gap) },
     );
     note.textContent = transposed
       ? t({
@@ -287,12 +307,16 @@ mountSlide((context) => {
         });
 
     checks.set(formula);
-    const length = quatLength(q);
     lengthLine.textContent = `|q| = ${formatNumber(length, 6)}`;
-    const unit = Math.abs(length - 1) < 1e-6;
-    lengthLine.classList.toggle('bad', !unit);
+    lengthLine.classList.toggle('bad', !nearlyUnit);
     unitWarning.hidden = unit;
-    unitWarning.textContent = unit ? '' : t(NOT_UNIT, { length: formatNumber(length, 4) });
+    unitWarning.classList.toggle('bad', !nearlyUnit);
+    const scalarOnly = values.q1 === 0 && values.q2 === 0 && values.q3 === 0;
+    unitWarning.textContent = unit
+      ? ''
+      : nearlyUnit
+        ? t(NEARLY_UNIT)
+        : t(scalarOnly ? SCALAR_ONLY : NOT_UNIT, { length: formatNumber(length, 4) });
     context.announce(`${lengthLine.textContent}. ${checks.element.textContent ?? ''}`);
   }
 

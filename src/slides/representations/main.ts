@@ -17,7 +17,12 @@ import {
   quatFromMat3,
   quatFromRotationVector,
 } from '../../math/quat';
-import { determinant, orthogonalityError, reorthonormalize } from '../../math/matrix';
+import {
+  determinant,
+  orthogonalityError,
+  reorthonormalize,
+  ROTATION_TOLERANCE,
+} from '../../math/matrix';
 import {
   EULER_SEQUENCES,
   eulerFromQuat,
@@ -29,7 +34,7 @@ import { h, uid } from '../../ui/dom';
 import { formatAngle, formatNumber, radiansToUnits, unitsToRadians } from '../../ui/format';
 import { heading } from '../../ui/localized';
 import { getUnits, onPreferencesChange } from '../../ui/preferences';
-import { parseRotationText, ROTATION_TOLERANCE } from '../../ui/paste-parse';
+import { parseRotationText } from '../../ui/paste-parse';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';

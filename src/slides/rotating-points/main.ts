@@ -378,7 +378,7 @@ mountSlide((context) => {
     rows.result.textContent = formatQuaternion(clean, 4);
     notes.r.textContent = t(
       {
-        pt: '⟨cos(θ/2), a sen(θ/2)⟩ com θ/2 = {half}',
+        pt: '⟨cos(θ/2), a sin(θ/2)⟩ com θ/2 = {half}',
         en: '⟨cos(θ/2), a sin(θ/2)⟩ with θ/2 = {half}',
       },
       { half },

@@ -416,7 +416,7 @@ mountSlide((context) => {
     axisLine,
     warning,
     heading({
-      pt: 'A rotação como quatérnio, ⟨cos θ/2, n sen θ/2⟩',
+      pt: 'A rotação como quatérnio, ⟨cos θ/2, n sin θ/2⟩',
       en: 'The rotation as a quaternion, ⟨cos θ/2, n sin θ/2⟩',
     }),
     quaternion.element,

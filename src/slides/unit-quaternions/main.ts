@@ -157,41 +157,51 @@ mountSlide((context) => {
     const phi = angle4D(p, q);
     const nearer = Math.min(phi, Math.PI - phi);
     const theta = rotationAngleBetween(p, q);
-    lengths.textContent = `|p| = ${formatNumber(quatLength(p), 4)}, |${values.neg ? '−q' : 'q'}| = ${formatNumber(quatLength(q), 4)}`;
-    dotLine.textContent = `p · q = p₀q₀ + p₁q₁ + p₂q₂ + p₃q₃ = ${formatNumber(cosine, 4)} = cos φ`;
+    // With the toggle on, q below is −q: the readouts name it so.
+    const name = values.neg ? '−q' : 'q';
+    const other = values.neg ? 'q' : '−q';
+    const factor = values.neg ? '(−q)' : 'q';
+    lengths.textContent = `|p| = ${formatNumber(quatLength(p), 4)}, |${name}| = ${formatNumber(quatLength(q), 4)}`;
+    const sum = 'p₀q₀ + p₁q₁ + p₂q₂ + p₃q₃';
+    dotLine.textContent = `p · ${factor} = ${values.neg ? `−(${sum})` : sum} = ${formatNumber(cosine, 4)} = cos φ`;
+    const names = { q: factor, name, other, near: formatAngle(nearer) };
     angleLine.textContent = t(
-      { pt: 'Ângulo em 4D: φ = arccos(p · q) = {phi}', en: '4D angle: φ = arccos(p · q) = {phi}' },
-      { phi: formatAngle(phi) },
+      {
+        pt: 'Ângulo em 4D: φ = arccos(p · {q}) = {phi}',
+        en: '4D angle: φ = arccos(p · {q}) = {phi}',
+      },
+      { q: factor, phi: formatAngle(phi) },
     );
     shortest.textContent =
       cosine < 0
         ? t(
             {
-              pt: 'p · q < 0: −q está mais perto de p. Até o representante mais próximo, φ′ = arccos |p · q| = {near}.',
-              en: 'p · q < 0: −q is nearer to p. To the nearer representative, φ′ = arccos |p · q| = {near}.',
+              pt: 'p · {q} < 0: {other} está mais perto de p. Até o representante mais próximo, φ′ = arccos |p · {q}| = {near}.',
+              en: 'p · {q} < 0: {other} is nearer to p. To the nearer representative, φ′ = arccos |p · {q}| = {near}.',
             },
-            { near: formatAngle(nearer) },
+            names,
           )
         : t(
             {
-              pt: 'p · q ≥ 0: q já é o representante mais próximo, φ′ = φ = {near}.',
-              en: 'p · q ≥ 0: q is already the nearer representative, φ′ = φ = {near}.',
+              pt: 'p · {q} ≥ 0: {name} já é o representante mais próximo, φ′ = φ = {near}.',
+              en: 'p · {q} ≥ 0: {name} is already the nearer representative, φ′ = φ = {near}.',
             },
-            { near: formatAngle(nearer) },
+            names,
           );
     rotationLine.textContent = t(
       {
         pt: 'Rotação 3D de p até q: θ = {theta} = 2 × φ′ ({twice})',
         en: '3D rotation from p to q: θ = {theta} = 2 × φ′ ({twice})',
       },
+      // q and −q are one orientation: the same line either way.
       { theta: formatAngle(theta), twice: `2 × ${formatAngle(nearer)}` },
     );
     relativeLine.textContent = t(
       {
-        pt: 'É a rotação r = q p*, que leva p a q (r p = q): r = {r}, e cos(θ/2) = |r₀| = |p · q|.',
-        en: 'It is the rotation r = q p*, which takes p to q (r p = q): r = {r}, and cos(θ/2) = |r₀| = |p · q|.',
+        pt: 'É a rotação r = {name} p*, que leva p a {name} (r p = {name}): r = {r}, e cos(θ/2) = |r₀| = |p · {q}|.',
+        en: 'It is the rotation r = {name} p*, which takes p to {name} (r p = {name}): r = {r}, and cos(θ/2) = |r₀| = |p · {q}|.',
       },
-      { r: formatQuaternion(relative, 3) },
+      { name, q: factor, r: formatQuaternion(relative, 3) },
     );
     drawFigure(phi);
     figureCaption.textContent = t({

@@ -51,8 +51,7 @@ export function num(x: number, digits = 2): string {
 
 /** A factor in a product: negative numbers in parentheses, 1,50·(−0,50). */
 export function factor(x: number, digits = 2): string {
-  const text = num(x, digits);
-  return text.startsWith('−') ? `(${text})` : text;
+  return bracketed(num(x, digits));
 }
 
 /** a + bi. */
@@ -66,8 +65,13 @@ export function polar(r: number, angle: number, digits = 2): HTMLElement {
     'span',
     { className: 'cx-polar-value' },
     `${num(r, digits)} e`,
-    sup('i·', formatAngle(angle)),
+    sup('i·', bracketed(formatAngle(angle))),
   );
+}
+
+/** Text for a factor: in parentheses when negative, i·(−45°). */
+function bracketed(text: string): string {
+  return text.startsWith('−') ? `(${text})` : text;
 }
 
 /**

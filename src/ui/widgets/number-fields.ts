@@ -71,11 +71,15 @@ export class NumberFields {
       else this.inputs[i]?.removeAttribute('aria-invalid');
       if (bad) ok = false;
     });
-    if (!ok)
-      this.fail({
-        pt: 'Cada campo precisa de um número (como 0,5 ou −12).',
-        en: 'Each field needs a number (such as 0.5 or −12).',
-      });
+    // A message about the text typed before is stale now; the caller may still refuse the values.
+    this.fail(
+      ok
+        ? null
+        : {
+            pt: 'Cada campo precisa de um número (como 0,5 ou −12).',
+            en: 'Each field needs a number (such as 0.5 or −12).',
+          },
+    );
     return ok ? values : null;
   }
 
@@ -89,16 +93,21 @@ export class NumberFields {
     });
   }
 
-  /** Shows values; the field being typed in is left alone unless `force` (after a commit). */
+  /**
+   * Shows values; the field being typed in is left alone unless `force` (after a commit). Once every
+   * field shows a value again, a message about earlier text is gone with it.
+   */
   write(values: readonly number[], digits: number, force = false): void {
+    let all = true;
     values.forEach((value, i) => {
       const input = this.inputs[i];
       if (input && (force || document.activeElement !== input)) {
         input.value = formatNumber(value, digits);
-      }
+      } else all = false;
       input?.removeAttribute('aria-invalid');
     });
     this.shown = this.text();
+    if (all && this.errorText) this.fail(null);
   }
 
   private text(): string {

@@ -5,7 +5,7 @@
 import type { ReadonlyMat3, ReadonlyQuat } from 'gl-matrix';
 import { determinant, orthogonalityError } from '../../math/matrix';
 import { h } from '../dom';
-import { formatNumber, formatScientific } from '../format';
+import { formatNumber, formatSmall } from '../format';
 import { onPreferencesChange } from '../preferences';
 import { t } from '../strings';
 import { MatrixGrid } from './matrix-grid';
@@ -87,11 +87,16 @@ export class MatrixReadout {
   /**
    * `showEntries: false` keeps only the checks (when the entries are shown elsewhere);
    * `showChecks: false` only the entries (for a matrix known to be a rotation, shown beside one).
+   * `rounding`, for a matrix made from typed, rounded values: off a rotation by less than this it
+   * reads "≈ a rotation, up to rounding" instead of failing (ROTATION_TOLERANCE).
    */
+  private readonly rounding: number;
+
   constructor(
     private readonly digits = 3,
-    { showEntries = true, showChecks = true } = {},
+    { showEntries = true, showChecks = true, rounding = 0 } = {},
   ) {
+    this.rounding = rounding;
     this.orthogonality = h('span', { className: 'check' });
     this.det = h('span', { className: 'check' });
     this.verdict = h('span', { className: 'verdict' });
@@ -123,21 +128,21 @@ export class MatrixReadout {
     );
     const error = orthogonalityError(this.value);
     const det = determinant(this.value);
-    const orthogonal = error < 1e-6;
-    const unitDeterminant = Math.abs(det - 1) < 1e-6;
+    const detError = Math.abs(det - 1);
+    const exact = error < 1e-6 && detError < 1e-6;
+    const tolerance = Math.max(1e-6, this.rounding);
+    const close = error < tolerance && detError < tolerance;
     // Below 1e-12 the error is rounding, and its digits change with every edit: say just that.
     this.orthogonality.textContent =
-      error < 1e-12 ? '‖R Rᵀ − I‖ < 10⁻¹²' : t('orthogonalityError', { value: formatError(error) });
-    this.orthogonality.classList.toggle('bad', !orthogonal);
+      error < 1e-12 ? '‖R Rᵀ − I‖ < 10⁻¹²' : t('orthogonalityError', { value: formatSmall(error) });
+    this.orthogonality.classList.toggle('bad', !(error < tolerance));
     this.det.textContent = t('determinant', { value: formatNumber(det, 4) });
-    this.det.classList.toggle('bad', !unitDeterminant);
-    this.verdict.textContent =
-      orthogonal && unitDeterminant ? `✓ ${t('isRotation')}` : `✗ ${t('notRotation')}`;
-    this.verdict.classList.toggle('bad', !(orthogonal && unitDeterminant));
+    this.det.classList.toggle('bad', !(detError < tolerance));
+    this.verdict.textContent = exact
+      ? `✓ ${t('isRotation')}`
+      : close
+        ? `≈ ${t('roundedRotation')}`
+        : `✗ ${t('notRotation')}`;
+    this.verdict.classList.toggle('bad', !close);
   }
-}
-
-/** The size of ‖R Rᵀ − I‖: small errors in scientific notation, larger ones in decimals. */
-function formatError(value: number): string {
-  return value < 1e-3 ? formatScientific(value) : formatNumber(value, 4);
 }

@@ -289,7 +289,7 @@ export class ComparisonReadout {
         })
       : t(
           {
-            pt: 'Uma rotação de {phi} leva uma à outra, e a distância é 2√2 · sen({half}) = {value}.',
+            pt: 'Uma rotação de {phi} leva uma à outra, e a distância é 2√2 · sin({half}) = {value}.',
             en: 'A rotation of {phi} takes one to the other, and the distance is 2√2 · sin({half}) = {value}.',
           },
           {

@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { mat3FromQuat } from '../../../src/math';
-import { parseRotationText, ROTATION_TOLERANCE } from '../../../src/ui/paste-parse';
+import { ROTATION_TOLERANCE } from '../../../src/math/matrix';
+import { parseRotationText } from '../../../src/ui/paste-parse';
 import type { PasteResult } from '../../../src/ui/paste-parse';
 
 const RUNS = { numRuns: 1000 };
@@ -261,13 +262,30 @@ describe('errors', () => {
     expect(r.found).toBe(4);
     expect(r.message.pt).toContain('vírgulas decimais');
     expect(r.message.en).toContain('decimal commas');
-    const count = expectKind(parseRotationText('0,5; 0,25; 0,125'), 'error');
+    const count = expectKind(parseRotationText('0,5,0,25,0,125'), 'error');
     expect(count.message.en).toBe(
       'Found 6 numbers; expected 3, 4, 9 or 16. Decimal commas are not supported: write 0.5, not 0,5.',
     );
     // Commas followed by spaces are separators, as are commas everywhere.
     expect(parseRotationText('0, 5, 0, 5').kind).toBe('quaternion');
     expect(parseRotationText('0,5,0,5').kind).toBe('quaternion');
+  });
+
+  it('reads decimal commas where semicolons split the numbers, as the pt-BR readouts write them', () => {
+    const readout = expectKind(parseRotationText('(0,694; −0,329; 0,537; −0,350)'), 'quaternion');
+    expect(readout.values).toEqual([0.694, -0.329, 0.537, -0.35]);
+    const mixed = expectKind(parseRotationText('0,7071; 0; 0; 0,7071'), 'quaternion');
+    expect(mixed.values).toEqual([0.7071, 0, 0, 0.7071]);
+    expect(
+      expectKind(parseRotationText('0,5; 0,25; 0,125'), 'euler-or-rotation-vector').values,
+    ).toEqual([0.5, 0.25, 0.125]);
+    // Commas that separate: MATLAB rows with commas, or commas and points together.
+    const matlab = expectKind(parseRotationText('1,0,0;0,1,0;0,0,1'), 'matrix3');
+    expect(matlab.rowMajor).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    expect(expectKind(parseRotationText('0.5,0.5; 0.5,0.5'), 'quaternion').values).toEqual([
+      0.5, 0.5, 0.5, 0.5,
+    ]);
+    expect(expectKind(parseRotationText('1, 0; 0, 1'), 'quaternion').values).toEqual([1, 0, 0, 1]);
   });
 });
 

@@ -39,9 +39,9 @@ describe('list field', () => {
 
   it('refuses a wrong count, a bad item or a broken rule as a whole, keeping the default', () => {
     const cases: [string, string][] = [
-      ['times=1', 'There were 1'],
-      ['times=0;1;2;3;4', 'There were 5'],
-      ['times=', 'There were 0'],
+      ['times=1', 'It had 1 item.'],
+      ['times=0;1;2;3;4', 'It had 5 items.'],
+      ['times=', 'It had 0 items.'],
       ['times=0;abc;2', 'Item 2'],
       ['times=0;2;1', 'They must increase'],
       ['qs=0,0,0,0', 'Item 1'],

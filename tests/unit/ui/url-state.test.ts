@@ -48,6 +48,19 @@ describe('types', () => {
 });
 
 describe('parse', () => {
+  it('reads the typographic minus the lesson prints (−45), in numbers and lists', () => {
+    const { values, notices } = state.parse('?speed=%E2%88%922.5&axis=%E2%88%921,0,0');
+    expect(values.speed).toBe(-2.5);
+    expect(values.axis).toEqual([-1, 0, 0]);
+    expect(notices).toEqual([]);
+  });
+
+  it('writes a long default in a notice with 6 significant digits', () => {
+    const long = defineState({ x: number({ min: 0, max: 1, default: Math.SQRT1_2 }) });
+    const [notice] = long.parse('?x=abc').notices;
+    expect(notice?.message.en).toContain('Using the default (0.707107).');
+  });
+
   it('gives the defaults for an empty query, with or without ?', () => {
     for (const search of ['', '?', '?&&', '#hash']) {
       const { values, notices } = state.parse(search);
