@@ -7,7 +7,7 @@
  *   cost about 0.5 KB gzip once their URLs are hashed);
  * - no @font-face for the families of UNUSED_KATEX_FONTS (about 1 KB more);
  * - in the build, no rule whose selectors all name a class that no formula has (`\cancel`,
- *   `\overbrace`, most of the 100 size-change pairs…): the sheet goes from 7.2 to about 5 KB gzip.
+ *   `\overbrace`, most of the 121 size-change pairs…): the sheet goes from 7.2 to about 5 KB gzip.
  *
  * The cut happens before Vite resolves the URLs, so the dropped font files are not built either,
  * and before the file is hashed, so a formula that brings a new class changes the file's name.

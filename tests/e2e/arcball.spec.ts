@@ -261,9 +261,18 @@ test.describe('arcball: axis constraints', () => {
     await open(page, `${SLIDE}?q=0.1,0.2,0.3,0.927362`);
     const ball = await ballInfo(page);
     const start = await orientation(page);
+    const frameLine = page.locator('.frame-line');
+    await expect(frameLine).toHaveText(/^Arrasto livre/);
+    const from = pixel(ball, -0.4, 0.05);
+    await page.mouse.move(from.x, from.y);
     await page.keyboard.down('Shift');
-    await drag(page, [pixel(ball, -0.4, 0.05), pixel(ball, 0.3, 0.45)]);
+    // The readout follows the key, which outranks the buttons.
+    await expect(frameLine).toHaveText(
+      /^Arrasto restrito aos eixos da câmera \(pela tecla segurada\)/,
+    );
+    await drag(page, [from, pixel(ball, 0.3, 0.45)]);
     await page.keyboard.up('Shift');
+    await expect(frameLine).toHaveText(/^Arrasto livre/);
     await expect(page.locator('.stage-canvas')).toHaveAttribute('data-constraint', 'camera:y');
     const { axis, angle } = turnBetween(start, await orientation(page));
     expect(angle).toBeGreaterThan(deg(20));

@@ -265,10 +265,17 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
     { ...CAMERA, target: [...CAMERA.target] },
     {
       orbit: false,
-      hint: {
-        pt: 'Arraste sobre a esfera para girar o modelo. Segure Shift, Ctrl ou Alt para girar só em torno de um eixo da câmera, do objeto ou do mundo.',
-        en: 'Drag on the sphere to turn the model. Hold Shift, Ctrl or Alt to turn only about one axis of the camera, the object or the world.',
-      },
+      // Modifier keys only where there is a mouse (and so, most likely, a keyboard).
+      hint:
+        typeof matchMedia === 'function' && !matchMedia('(any-pointer: fine)').matches
+          ? {
+              pt: 'Arraste sobre a esfera para girar o modelo. Os botões “Restringir a um eixo” limitam o giro a um eixo da câmera, do objeto ou do mundo.',
+              en: 'Drag on the sphere to turn the model. The “Constrain to an axis” buttons limit the turn to one axis of the camera, the object or the world.',
+            }
+          : {
+              pt: 'Arraste sobre a esfera para girar o modelo. Segure Shift, Ctrl ou Alt para girar só em torno de um eixo da câmera, do objeto ou do mundo.',
+              en: 'Drag on the sphere to turn the model. Hold Shift, Ctrl or Alt to turn only about one axis of the camera, the object or the world.',
+            },
     },
   );
   const canvas = stage?.canvas;
@@ -339,10 +346,35 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
         onReset: reset,
         onView: () => {
           publishConstraint();
+          renderFrameLine();
           stage?.requestRender();
         },
       })
     : null;
+  /** The constraint in effect, a held Shift, Ctrl or Alt included (it outranks the buttons). */
+  function renderFrameLine(): void {
+    const frame = control?.view().frame ?? values.axes;
+    const held =
+      frame === values.axes ? '' : t({ pt: ' (pela tecla segurada)', en: ' (by the key held)' });
+    frameLine.textContent =
+      frame === 'none'
+        ? t({
+            pt: 'Arrasto livre: o eixo é perpendicular ao arco arrastado.',
+            en: 'Free drag: the axis is perpendicular to the arc dragged.',
+          })
+        : t(
+            {
+              pt: 'Arrasto restrito aos eixos {frame}{held}: {axes}; vale o mais próximo do ponto onde o arrasto começa.',
+              en: 'Drag constrained to the {frame} axes{held}: {axes}; the one nearest where the drag starts is used.',
+            },
+            {
+              frame: t(FRAME_NAME[frame]),
+              held,
+              axes: ([0, 1, 2] as const).map((i) => axisName(frame, i)).join(', '),
+            },
+          );
+  }
+
   /** The frame and axis of the drag under way, or of the last one: `world:z`, or '' when free. */
   let lastConstraint = '';
   function publishConstraint(): void {
@@ -704,22 +736,7 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
               z: formatNumber(axis[2] as number, 3),
             },
           );
-    frameLine.textContent =
-      values.axes === 'none'
-        ? t({
-            pt: 'Arrasto livre: o eixo é perpendicular ao arco arrastado.',
-            en: 'Free drag: the axis is perpendicular to the arc dragged.',
-          })
-        : t(
-            {
-              pt: 'Arrasto restrito aos eixos {frame}: {axes}; vale o mais próximo do ponto onde o arrasto começa.',
-              en: 'Drag constrained to the {frame} axes: {axes}; the one nearest where the drag starts is used.',
-            },
-            {
-              frame: t(FRAME_NAME[values.axes]),
-              axes: ([0, 1, 2] as const).map((i) => axisName(values.axes, i)).join(', '),
-            },
-          );
+    renderFrameLine();
     // The sliders follow the orientation (the reading of it in the chosen convention).
     eulerFromQuat(angles, orientation, values.seq);
     sliders.forEach((slider, i) => slider.set(angles[i] as number));

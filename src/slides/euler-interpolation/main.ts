@@ -29,7 +29,7 @@ import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
 import { formatAngle, formatNumber } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
+import { getLanguage, onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
@@ -517,8 +517,9 @@ mountSlide((context) => {
     renderMoving(true);
   }
 
+  // "; " between pt-BR numbers, whose decimal mark is the comma.
   const angleList = (a: ArrayLike<number>) =>
-    `${formatAngle(a[0] as number)}, ${formatAngle(a[1] as number)}, ${formatAngle(a[2] as number)}`;
+    Array.from(a, (x) => formatAngle(x)).join(getLanguage() === 'pt' ? '; ' : ', ');
   const quaternionText = (q: quat) => {
     const w = q[3] as number;
     // The sign of q is the path's own (q and −q turn alike); shown with q0 ≥ 0 to compare rows.
