@@ -12,11 +12,11 @@
  * The cut happens before Vite resolves the URLs, so the dropped font files are not built either,
  * and before the file is hashed, so a formula that brings a new class changes the file's name.
  */
-import { readdirSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { transform, type Selector } from 'lightningcss';
 import type { Plugin } from 'vite';
-import { parseSlideText } from './slide-text.ts';
+import { readSlideText } from './slide-text.ts';
 
 /** KaTeX font families no formula of the lesson uses, and the classes that would ask for them. */
 export const UNUSED_KATEX_FONTS: Readonly<Record<string, string>> = {
@@ -44,13 +44,8 @@ export function slideTextClasses(root: string): Set<string> {
   for (const entry of readdirSync(folder, { withFileTypes: true })) {
     if (!entry.isDirectory()) continue;
     const file = resolve(folder, entry.name, 'text.md');
-    let source: string;
-    try {
-      source = readFileSync(file, 'utf8');
-    } catch {
-      continue;
-    }
-    const text = parseSlideText(source, file);
+    if (!existsSync(file)) continue;
+    const text = readSlideText(file);
     classesIn(text.pt, classes);
     classesIn(text.en, classes);
   }

@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
 import { parts, slidePath, slides, type Slide } from '../src/slides/manifest.ts';
-import { parseSlideText } from './slide-text.ts';
+import { readSlideText } from './slide-text.ts';
 
 const TEMPLATE = resolve(import.meta.dirname, 'slide.html');
 const TOC_MARKER = '<!-- table-of-contents -->';
@@ -34,7 +34,7 @@ function bilingualBlock(text: { pt: string; en: string }): string {
 function slidePage(root: string, slide: Slide, index: number): string {
   const part = parts.find((p) => p.id === slide.part);
   const textFile = resolve(root, 'src/slides', slide.slug, 'text.md');
-  const text = parseSlideText(readFileSync(textFile, 'utf8'), textFile);
+  const text = readSlideText(textFile);
   const previous = slides[index - 1];
   const next = slides[index + 1];
   const link = (target: Slide, rel: 'prev' | 'next', label: { pt: string; en: string }) =>

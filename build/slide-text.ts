@@ -103,6 +103,24 @@ const SECTION = /^:::(.*)$/;
 // ---------------------------------------------------------------------------------------------
 // Sections
 
+/** What `readSlideText` last made of each file, with the source it was made from. */
+const converted = new Map<string, { source: string; text: { pt: string; en: string } }>();
+
+/**
+ * `parseSlideText` of a file, converted once while its source stays the same: the build asks for
+ * every text at least twice (for its page, and for the classes KaTeX's style sheet keeps), the dev
+ * server on every request for the page, and each conversion typesets all of the slide's formulas.
+ * `name` is the file as errors name it.
+ */
+export function readSlideText(file: string, name = file): { pt: string; en: string } {
+  const source = readFileSync(file, 'utf8');
+  const known = converted.get(file);
+  if (known?.source === source) return known.text;
+  const text = parseSlideText(source, name);
+  converted.set(file, { source, text });
+  return text;
+}
+
 /** Converts a slide's prose file to HTML in both languages; throws SlideTextError on any problem. */
 export function parseSlideText(source: string, file: string): { pt: string; en: string } {
   const lines = source.replace(/^\uFEFF/, '').split(/\r\n|\r|\n/);
@@ -496,13 +514,13 @@ export function slideText(): Plugin {
         const [file = '', query = ''] = id.split('?', 2);
         if (!new URLSearchParams(query).has(QUERY)) return null;
         this.addWatchFile(file);
-        const source = readFileSync(file, 'utf8');
         try {
-          const text = parseSlideText(source, relative(root, file) || file);
+          const text = readSlideText(file, relative(root, file) || file);
           return { code: `export default ${JSON.stringify(text)};\n`, moduleType: 'js' };
         } catch (error) {
           if (!(error instanceof SlideTextError)) throw error;
           const line = error.line ?? 1;
+          const source = readFileSync(file, 'utf8');
           return this.error({
             message: error.message,
             id: file,

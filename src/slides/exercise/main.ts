@@ -14,7 +14,7 @@ import { MeshRenderer } from '../../gl/renderer';
 import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { formatNumber, formatScientific } from '../../ui/format';
+import { formatNumber, formatSmall } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { getLanguage, onPreferencesChange } from '../../ui/preferences';
 import { formatVector } from '../../ui/quaternion-text';
@@ -687,10 +687,7 @@ function createExerciseDemo(context: DemoContext) {
           row({ pt: 'a_position', en: 'a_position' }, vec(w.v)),
           row({ pt: 'esperado (xyz, w = 1)', en: 'expected (xyz, w = 1)' }, vec(w.expected)),
           row({ pt: 'gl_Position obtido', en: 'gl_Position got' }, vec(w.got)),
-          row(
-            { pt: 'erro', en: 'error' },
-            Number.isFinite(w.error) ? formatScientific(w.error, 1) : '∞',
-          ),
+          row({ pt: 'erro', en: 'error' }, Number.isFinite(w.error) ? formatSmall(w.error) : '∞'),
         ),
       ),
     );

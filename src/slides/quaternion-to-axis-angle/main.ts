@@ -12,7 +12,13 @@ import { MeshRenderer } from '../../gl/renderer';
 import { greatCircleRotation } from '../../math/sphere';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { formatAngle, formatNumber, formatQuaternion, formatTuple } from '../../ui/format';
+import {
+  formatAngle,
+  formatNumber,
+  formatQuaternion,
+  formatScientific,
+  formatTuple,
+} from '../../ui/format';
 import { heading, legend, paragraph } from '../../ui/localized';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage } from '../../ui/stage';
@@ -48,15 +54,9 @@ const METHOD_NAMES = {
   atan2: { pt: 'robusta: 2 atan2(|v|, q₀)', en: 'robust: 2 atan2(|v|, q₀)' },
 } satisfies Record<string, Bilingual>;
 
-/** "1,0·10⁻⁸" for small numbers, plain decimals otherwise. */
+/** "1,00·10⁻⁸" for small (and huge) numbers, plain decimals otherwise. */
 function scientific(value: number): string {
-  if (value === 0) return '0';
-  if (value >= 1e-3 && value < 1e4) return formatNumber(value, 4);
-  const [mantissa, exponent] = value.toExponential(2).split('e');
-  const superscript = String(Number(exponent))
-    .replace('-', '⁻')
-    .replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)] as string);
-  return `${formatNumber(Number(mantissa), 2)}·10${superscript}`;
+  return value >= 1e-3 && value < 1e4 ? formatNumber(value, 4) : formatScientific(value, 2);
 }
 
 mountSlide((context) => {

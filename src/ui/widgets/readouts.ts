@@ -90,13 +90,13 @@ export class MatrixReadout {
    * `rounding`, for a matrix made from typed, rounded values: off a rotation by less than this it
    * reads "≈ a rotation, up to rounding" instead of failing (ROTATION_TOLERANCE).
    */
-  private readonly rounding: number;
+  private readonly tolerance: number;
 
   constructor(
     private readonly digits = 3,
     { showEntries = true, showChecks = true, rounding = 0 } = {},
   ) {
-    this.rounding = rounding;
+    this.tolerance = Math.max(1e-6, rounding);
     this.orthogonality = h('span', { className: 'check' });
     this.det = h('span', { className: 'check' });
     this.verdict = h('span', { className: 'verdict' });
@@ -130,7 +130,7 @@ export class MatrixReadout {
     const det = determinant(this.value);
     const detError = Math.abs(det - 1);
     const exact = error < 1e-6 && detError < 1e-6;
-    const tolerance = Math.max(1e-6, this.rounding);
+    const tolerance = this.tolerance;
     const close = error < tolerance && detError < tolerance;
     // Below 1e-12 the error is rounding, and its digits change with every edit: say just that.
     this.orthogonality.textContent =

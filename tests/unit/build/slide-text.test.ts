@@ -1,5 +1,13 @@
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { parseSlideText, renderMath, SlideTextError } from '../../../build/slide-text';
+import {
+  parseSlideText,
+  readSlideText,
+  renderMath,
+  SlideTextError,
+} from '../../../build/slide-text';
 
 /** A file whose English section is `en` (one line per array item) and whose pt section is simple. */
 function en(...lines: string[]): string {
@@ -16,6 +24,25 @@ function failure(source: string): SlideTextError {
   }
   throw new Error('expected a SlideTextError');
 }
+
+describe('readSlideText', () => {
+  it('converts a file once while it is unchanged, again when it changes, and names it in errors', () => {
+    const folder = mkdtempSync(join(tmpdir(), 'slide-text-'));
+    try {
+      const file = join(folder, 'text.md');
+      writeFileSync(file, '::: pt\nOlá, $x$.\n::: en\nHello, $x$.\n');
+      const first = readSlideText(file);
+      expect(first.en).toContain('katex');
+      expect(readSlideText(file)).toBe(first);
+      writeFileSync(file, '::: pt\nOi.\n::: en\nHi.\n');
+      expect(readSlideText(file)).toEqual({ pt: '<p>Oi.</p>', en: '<p>Hi.</p>' });
+      writeFileSync(file, '::: pt\nOi.\n');
+      expect(() => readSlideText(file, 'slides/x/text.md')).toThrow(/slides\/x\/text\.md/);
+    } finally {
+      rmSync(folder, { recursive: true });
+    }
+  });
+});
 
 describe('sections', () => {
   it('gives both languages, in either order', () => {
