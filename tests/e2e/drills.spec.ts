@@ -336,18 +336,37 @@ function layoutFaults(): string[] {
   return faults;
 }
 
+/**
+ * On a laptop, scrolled down to the demo's last control: where the stage fits the window, it is
+ * still all in view (it is sticky beside its controls). Null when it is, else what is wrong.
+ */
+function stageOutOfView(): string | null {
+  const side = document.querySelector('.demo-side');
+  const canvas = document.querySelector('.demo-stage .stage-canvas, .demo-stage canvas');
+  if (!side?.lastElementChild || !canvas) return null;
+  side.lastElementChild.scrollIntoView({ block: 'end' });
+  const stage = canvas.getBoundingClientRect();
+  if (stage.height > innerHeight - 16) return null;
+  return stage.top >= 0 && stage.bottom <= innerHeight
+    ? null
+    : `scrolled to ${scrollY} px, the stage is at ${Math.round(stage.top)}–${Math.round(stage.bottom)} px of ${innerHeight}`;
+}
+
 test.describe('layout', () => {
   for (const { name, path } of PAGES) {
-    test(`${name}: fits 320 px wide, a laptop scrolled to its full-width part, and a 1920×1080 projector in present mode`, async ({
+    test(`${name}: fits 320 px wide, a laptop scrolled down its controls and to its full-width part, and a 1920×1080 projector in present mode`, async ({
       page,
     }) => {
       await page.setViewportSize({ width: 320, height: 640 });
       await open(page, path);
       await expect(visibleCanvas(page)).toBeVisible();
       await expect.poll(() => page.evaluate(layoutFaults), { message: '320 px' }).toEqual([]);
-      // A laptop, scrolled to the full-width part under the demo: the stage (sticky beside the
-      // controls) must not ride over it.
+      // A laptop, scrolled to the demo's last control, then to the full-width part under the
+      // demo: the stage (sticky beside the controls) stays in view, and does not ride over it.
       await page.setViewportSize({ width: 1280, height: 800 });
+      await expect
+        .poll(() => page.evaluate(stageOutOfView), { message: '1280 px, at the last control' })
+        .toBeNull();
       await page.evaluate(() =>
         document.querySelector('.demo-wide')?.scrollIntoView({ block: 'center' }),
       );
