@@ -5,6 +5,7 @@ import { contentSecurityPolicy } from './build/csp.ts';
 import { katexFontPreload } from './build/font-preload.ts';
 import { katexTrimmed, slideTextClasses } from './build/katex-css.ts';
 import { precacheServiceWorker } from './build/precache.ts';
+import { smallPreloadHelper } from './build/preload-helper.ts';
 import { slidePages } from './build/slide-pages.ts';
 import { slideText } from './build/slide-text.ts';
 import { slides } from './src/slides/manifest.ts';
@@ -77,6 +78,7 @@ export default defineConfig(({ mode }) => ({
     katexTrimmed(() => slideTextClasses(root)),
     katexFontPreload(),
     minifiedBoot(),
+    smallPreloadHelper(),
     contentSecurityPolicy(),
     precacheServiceWorker(),
   ],

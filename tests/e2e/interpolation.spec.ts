@@ -171,6 +171,8 @@ test.describe('matrix-representation', () => {
     for (const i of [0, 1, 2]) expect(await read(i, 'repaired')).toBeLessThan(1e-6);
     // The plot is drawn and described for screen readers.
     await expect(page.locator('.drift-plot canvas').first()).toBeVisible();
+    // uPlot's style sheet came with the chart's lazy chunk (build/preload-helper.ts links it).
+    await expect(page.locator('.drift-plot .u-over').first()).toHaveCSS('position', 'absolute');
     await expect
       .poll(() => distinctColours(page, page.locator('.drift-plot .plot-canvas')), {
         timeout: 60_000,
