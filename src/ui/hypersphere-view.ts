@@ -38,6 +38,7 @@ import { legend } from './localized';
 import { formatNumber, formatScientific, formatTuple } from './format';
 import { onPreferencesChange } from './preferences';
 import { AXIS_ARROW, drawTranslucent, GlassSphere, Marker } from './sphere-scene';
+import { spreadLabels } from './label-sides';
 import { createStage, type Stage, type StageLabel } from './stage';
 import { t, type Bilingual } from './strings';
 import { Toggle } from './widgets/controls';
@@ -143,6 +144,8 @@ export class HypersphereView {
   private arcMeshes: GpuMesh[] = [];
   private arcKey = '';
   private cuts: [number, number, number][] = [];
+  /** The labels of the scene's points: they move, and step aside of the others (label-sides.ts). */
+  private pointLabels = new Set<StageLabel>();
   private readonly caption: HTMLElement;
   private readonly infinity: HTMLElement;
   private readonly picture = mat4.create();
@@ -165,6 +168,9 @@ export class HypersphereView {
       },
       { azimuth: deg(-30), elevation: deg(20), distance: 7.4, target: [0, 0, 0] },
     );
+    if (this.stage)
+      this.stage.onLabelsPlaced = (placed) =>
+        spreadLabels(placed, (label) => this.pointLabels.has(label));
     this.caption = h('span', { className: 's3-model-caption' });
     this.infinity = h('span', { className: 's3-infinity-note' });
     const frame = this.stage?.canvas.parentElement;
@@ -355,6 +361,7 @@ export class HypersphereView {
   }
 
   private relabel(): void {
+    const points = new Set<StageLabel>();
     const labels: StageLabel[] = [
       { text: '1', className: 's3-unit', at: () => [0, 0, 0] },
       ...UNITS.map((unit) => ({ text: unit.label, className: 's3-unit', at: () => unit.at })),
@@ -376,7 +383,9 @@ export class HypersphereView {
                   { name: point.label, distance: formatLength(distance) },
                 )
               : point.label;
-        return { text, className: point.className, at: () => this.clippedPosition(point.q) };
+        const label = { text, className: point.className, at: () => this.clippedPosition(point.q) };
+        points.add(label);
+        return label;
       }),
       ...(['x', 'y', 'z'] as const)
         .filter((name) => this.scene.spheres.includes(name))
@@ -392,6 +401,7 @@ export class HypersphereView {
         className: 's3-sphere-name faint',
         at: () => [-0.5, -0.62, 0.72],
       });
+    this.pointLabels = points;
     this.stage?.setLabels(labels);
     this.infinity.textContent = t({
       pt: '−1 fica no infinito: o que se aproxima dele sai do desenho (→ −1).',

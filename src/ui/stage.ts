@@ -36,6 +36,15 @@ export interface StageLabel {
   readonly color?: string;
 }
 
+/** A label as the last frame placed it: its point at (x, y), CSS pixels over the canvas. */
+export interface PlacedLabel {
+  readonly label: StageLabel;
+  /** Hidden when its point is behind the camera. */
+  readonly element: HTMLElement;
+  x: number;
+  y: number;
+}
+
 export interface Stage {
   readonly canvas: HTMLCanvasElement;
   /** Replaces the labels drawn over the scene. */
@@ -48,6 +57,8 @@ export interface Stage {
   framesDrawn(): number;
   /** Called after the reader drags the camera. */
   onCameraChange: (() => void) | null;
+  /** Called in each frame once the labels are placed, to move some aside (label-sides.ts). */
+  onLabelsPlaced: ((labels: readonly PlacedLabel[]) => void) | null;
   /**
    * Asked first on each primary pointer press on the canvas: returning true keeps the press for the
    * scene (to drag something of its own), and the camera does not orbit. Null: always orbit.
@@ -96,7 +107,7 @@ export function createStage(
   const frame = h('div', { className: 'stage-frame' }, canvas, overlay);
   const hint = h('p', { className: 'stage-hint' });
   host.append(frame, hint);
-  let labels: { label: StageLabel; element: HTMLElement }[] = [];
+  let labels: PlacedLabel[] = [];
   const renderLabels = () => {
     canvas.setAttribute('aria-label', t(label));
     hint.textContent = t(options.hint ?? 'dragHint');
@@ -168,7 +179,8 @@ export function createStage(
   // Each label goes where its point projects, in CSS pixels over the canvas.
   const clip = new Float32Array(4);
   const placeLabels = () => {
-    for (const { label, element } of labels) {
+    for (const entry of labels) {
+      const { label, element } = entry;
       const p = label.at();
       for (let r = 0; r < 4; r++) {
         clip[r] =
@@ -181,10 +193,11 @@ export function createStage(
       const visible = w > 0;
       element.hidden = !visible;
       if (!visible) continue;
-      const x = (((clip[0] as number) / w + 1) / 2) * canvas.clientWidth;
-      const y = ((1 - (clip[1] as number) / w) / 2) * canvas.clientHeight;
+      const x = (entry.x = (((clip[0] as number) / w + 1) / 2) * canvas.clientWidth);
+      const y = (entry.y = ((1 - (clip[1] as number) / w) / 2) * canvas.clientHeight);
       element.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
     }
+    stage.onLabelsPlaced?.(labels);
   };
 
   const stage: Stage = {
@@ -193,7 +206,7 @@ export function createStage(
       labels = next.map((label) => {
         const element = h('span', { className: `stage-label ${label.className}` }, label.text);
         if (label.color) element.style.color = label.color;
-        return { label, element };
+        return { label, element, x: 0, y: 0 };
       });
       overlay.replaceChildren(...labels.map((l) => l.element));
       loop.requestRender();
@@ -203,6 +216,7 @@ export function createStage(
     requestRender: () => loop.requestRender(),
     framesDrawn: () => loop.framesDrawn,
     onCameraChange: null,
+    onLabelsPlaced: null,
     claimPointer: null,
     dispose() {
       canvas.removeEventListener('pointerdown', onDown);

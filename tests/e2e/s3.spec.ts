@@ -67,7 +67,39 @@ test.describe('hyperspheres', () => {
   });
 });
 
+/** Pairs of shown stage labels whose boxes overlap by more than 3 px each way, one of them a point's. */
+const coveredLabels = (page: Page) =>
+  page.evaluate(() => {
+    const shown = [...document.querySelectorAll<HTMLElement>('.stage-label')].filter(
+      (e) => !e.hidden && e.offsetWidth > 0,
+    );
+    const point = (e: Element) => /handle-|s3-walker/.test(e.className);
+    const pairs: string[] = [];
+    shown.forEach((a, i) =>
+      shown.slice(i + 1).forEach((b) => {
+        if (!point(a) && !point(b)) return;
+        const r = a.getBoundingClientRect();
+        const s = b.getBoundingClientRect();
+        const w = Math.min(r.right, s.right) - Math.max(r.left, s.left);
+        const h = Math.min(r.bottom, s.bottom) - Math.max(r.top, s.top);
+        if (w > 3 && h > 3) pairs.push(`${a.textContent} over ${b.textContent}`);
+      }),
+    );
+    return pairs;
+  });
+
 test.describe('quaternion-interpolation', () => {
+  test('the points’ labels step aside of the other labels as slerp walks past −q and −i', async ({
+    page,
+  }) => {
+    // By default −q lies over −i in the picture, and slerp at t = 0.5 right beside them.
+    for (const t of ['0.5', '0.7', '0.9']) {
+      const problems = await open(page, 'quaternion-interpolation', `?t=${t}`);
+      await expect.poll(() => coveredLabels(page), { message: `t = ${t}` }).toEqual([]);
+      expect(problems).toEqual([]);
+    }
+  });
+
   test('p · q < 0 is flagged; the shortest switch picks the other arc and turn', async ({
     page,
   }) => {
