@@ -220,6 +220,33 @@ test.describe('complex-product', () => {
     await expect(page).toHaveURL(/w=0,1/);
   });
 
+  test('a name keeps off the edge beside its point, and an arrow marks only a point off the picture', async ({
+    page,
+  }) => {
+    // On a phone the tip of zw = 0.62 + 2.24i comes near the top, beside the name of the Im axis.
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.goto('./slides/complex-product/?lang=en');
+    const label = (text: string) =>
+      page.locator('.plane-label').filter({ hasText: new RegExp(`^\\W*${text}$`) });
+    await expect(label('zw')).toHaveText('zw');
+    const zw = await label('zw').boundingBox();
+    const im = await label('Im').boundingBox();
+    if (!zw || !im) throw new Error('labels not shown');
+    const apart = zw.x >= im.x + im.width || im.x >= zw.x + zw.width || zw.y >= im.y + im.height;
+    expect(apart, `zw ${JSON.stringify(zw)}, Im ${JSON.stringify(im)}`).toBe(true);
+    // Dragged past the right edge (the view fits the points again only once the drag ends), z is
+    // off the picture: its name waits at the edge and says which way it went.
+    const from = await pagePoint(page, [1.6, 0.6]);
+    const canvas = await page.locator('.plane-canvas').boundingBox();
+    if (!canvas) throw new Error('no canvas');
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(canvas.x + canvas.width + 120, from.y, { steps: 4 });
+    await expect(label('z')).toHaveText(/^[↗→↘] z$/);
+    await expect(label('w')).toHaveText('w');
+    await page.mouse.up();
+  });
+
   test('an angle sum past 180° is shown with its equivalent', async ({ page }) => {
     await page.goto('./slides/complex-product/?z=-1,1&w=-1,0.5&lang=en');
     // 135° + 153.4° = 288.4°, one turn from −71.6°.

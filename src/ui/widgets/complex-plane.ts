@@ -358,13 +358,18 @@ export class ComplexPlane {
         [dx, dy] =
           length > 1e-9 ? [(14 * label.at[0]) / length, (14 * label.at[1]) / length] : [12, 12];
       }
-      // Kept inside the picture, so a point off the edge still shows its name at the edge.
+      const inside = (u: number, v: number, margin = 10) =>
+        u >= margin && u <= view.width - margin && v >= margin && v <= view.height - margin;
+      const shown = inside(x, y, 0);
+      // A point in the picture whose name would leave it (a tip near the edge): the name goes
+      // beside the point instead, on whichever side has room, not squeezed against the edge.
+      if (shown && !inside(x + dx, y - dy))
+        [dx, dy] = inside(x + dy, y + dx) ? [dy, -dx] : [-dy, dx];
+      // Kept inside the picture, so a point off the edge still shows its name at the edge, with an
+      // arrow that says which way the point is.
       const px = Math.min(view.width - 10, Math.max(10, x + dx));
       const py = Math.min(view.height - 10, Math.max(10, y - dy));
-      const clamped = px !== x + dx || py !== y - dy;
-      element.classList.toggle('clamped', clamped);
-      // Held at the edge: an arrow says which way the point is.
-      if (clamped) element.prepend(towards(x - view.width / 2, view.height / 2 - y));
+      if (!shown) element.prepend(towards(x - view.width / 2, view.height / 2 - y));
       element.style.transform = `translate(${px.toFixed(1)}px, ${py.toFixed(1)}px) translate(-50%, -50%)`;
     });
   }
