@@ -25,6 +25,7 @@
  *   start), `> note:` asides (which may hold paragraphs, lists and math). Lists do not nest.
  * - Inline: `**bold**`, `*emphasis*`, `` `code` ``, `[text](url)` with an `http(s)://`, `./` or
  *   `../` URL, `$inline math$`, `$$display math$$` (which may span lines, blank ones included).
+ *   Punctuation written right after a short inline formula (`$q$.`) is kept on its line with it.
  * - A backslash before ASCII punctuation makes it literal: `\$`, `\*`, `\[`, `\\`, and `1\.` or
  *   `\-` at the start of a line that is not a list item. Inside math the TeX goes to KaTeX as is
  *   (so `\$` there is TeX's dollar sign and does not end the formula).
@@ -99,6 +100,9 @@ const INDENTED_ITEM = /^\s+(?:-|\d{1,9}\.)(?:\s|$)/;
 const HEADING = /^#{1,6}(?:\s|$)/;
 const NOTE = /^> ?note:[ \t]*/;
 const SECTION = /^:::(.*)$/;
+/** Punctuation that follows a formula with no space, and the longest formula (TeX) it sticks to. */
+const TRAILING = /^[.,;:!?)]+/;
+const NO_BREAK_TEX = 30;
 
 // ---------------------------------------------------------------------------------------------
 // Sections
@@ -416,10 +420,22 @@ function inline(lines: readonly Line[], ctx: Context): { html: string; onlyDispl
       if (close < 0) {
         throw fail(i, `unclosed ${delimiter} formula (write \\$ for a literal dollar sign)`);
       }
-      emit(math(i, text.slice(i + delimiter.length, close), display));
+      const start = i;
+      const tex = text.slice(i + delimiter.length, close);
+      i = close + delimiter.length;
+      // Punctuation right after a short inline formula stays on its line: Chromium would break
+      // between KaTeX's box and a "." (even across a word joiner), leaving it alone at the next
+      // line's start. A long formula keeps its own breaks (a phone needs them).
+      const stuck =
+        display || tex.length > NO_BREAK_TEX ? '' : (TRAILING.exec(text.slice(i)) ?? [''])[0];
+      emit(
+        stuck
+          ? `<span class="no-break">${math(start, tex, false)}${escapeHtml(stuck)}</span>`
+          : math(start, tex, display),
+      );
+      i += stuck.length;
       if (display) displays += 1;
       else other = true;
-      i = close + delimiter.length;
     } else if (c === '*') {
       let run = 0;
       while (text[i + run] === '*') run += 1;

@@ -155,6 +155,18 @@ describe('math', () => {
     expect(en('so $$x$$ inline')).toMatch(/^<p>so <span class="katex-display">/);
   });
 
+  it('keeps the punctuation after a short inline formula on its line, not after a long one', () => {
+    expect(en('Turn by $\\theta$. Then $q$, $p$).')).toBe(
+      `<p>Turn by <span class="no-break">${renderMath('\\theta', false)}.</span> Then ` +
+        `<span class="no-break">${renderMath('q', false)},</span> ` +
+        `<span class="no-break">${renderMath('p', false)}).</span></p>`,
+    );
+    expect(en('Spaced $q$ . out')).toBe(`<p>Spaced ${renderMath('q', false)} . out</p>`);
+    const long = 'q = \\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,\\mathbf{u}';
+    expect(en(`So $${long}$.`)).not.toContain('no-break');
+    expect(en('$$x$$.')).not.toContain('no-break');
+  });
+
   it('reports a bad formula with the file, the language and the line', () => {
     const source = ['::: pt', 'Olá.', '', '::: en', 'Fine $x$.', '', 'Bad $\\frac{$ here.'];
     const error = failure(source.join('\n'));
