@@ -19,6 +19,27 @@ async function openSlide(page: Page, slug: string, query = ''): Promise<string[]
   return problems;
 }
 
+/**
+ * The demo's text still in Portuguese once the page speaks English: accented letters or common
+ * Portuguese words in what is shown, outside the bilingual spans, formulas and code.
+ */
+const portugueseLeft = (page: Page) =>
+  page.evaluate(() => {
+    const left: string[] = [];
+    const demo = document.querySelector('#demo');
+    if (!demo) return left;
+    const walker = document.createTreeWalker(demo, NodeFilter.SHOW_TEXT);
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+      const element = node.parentElement;
+      if (!element?.offsetParent) continue;
+      if (element.closest('[data-lang], [hidden], .katex, textarea, pre, code, .cm-editor'))
+        continue;
+      const text = node.textContent ?? '';
+      if (/[ãõçêáíóú]|\b(para|não|com|uma|dos|das)\b/i.test(text)) left.push(text.trim());
+    }
+    return left;
+  });
+
 for (const [index, slide] of slides.entries()) {
   test.describe(`slide ${index + 1}: ${slide.slug}`, () => {
     test('renders its title, text and a drawn canvas, with no console error or warning', async ({
@@ -95,7 +116,10 @@ for (const [index, slide] of slides.entries()) {
       await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
       await page.goto(path(slide.slug));
       await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
+      // Switched while the demo runs, every line it wrote follows.
       await page.getByRole('button', { name: 'EN', exact: true }).click();
+      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+      await expect.poll(() => portugueseLeft(page)).toEqual([]);
       await page.goto(path(slide.slug));
       await expect(page.locator('html')).toHaveAttribute('lang', 'en');
     });

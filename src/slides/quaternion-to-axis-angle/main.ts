@@ -18,8 +18,10 @@ import {
   formatQuaternion,
   formatScientific,
   formatTuple,
+  radiansToUnits,
 } from '../../ui/format';
 import { heading, legend, paragraph } from '../../ui/localized';
+import { getUnits, onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage } from '../../ui/stage';
 import { t, type Bilingual } from '../../ui/strings';
@@ -41,6 +43,8 @@ const SMALLEST = 1e-12;
 const LARGEST = 2 * Math.PI;
 const LOG_MIN = Math.log10(SMALLEST);
 const LOG_MAX = Math.log10(LARGEST);
+/** The angles one button each sets. */
+const PRESETS = [1e-2, 1e-4, 1e-8, Math.PI];
 const ARROW = 2.1;
 
 const STATE = defineState({
@@ -107,7 +111,7 @@ mountSlide((context) => {
         renderer?.dispose();
       },
     },
-    { azimuth: -0.8, elevation: 0.35, distance: 6.5, target: [0, 0, 0] },
+    { azimuth: -0.8, elevation: 0.35, distance: 7.2, target: [0, 0, 0.15] },
   );
   stage?.setLabels(axisLabels(2 / 1.12).map((l) => ({ ...l, className: `${l.className} faint` })));
 
@@ -118,10 +122,15 @@ mountSlide((context) => {
     maxRadians: LARGEST,
     valueRadians: values.theta,
     onInput: (v) => {
+      raised = v < SMALLEST;
       values.theta = Math.max(SMALLEST, v);
       changed(true);
     },
   });
+  /** Whether the reader last asked for an angle below the smallest the demo takes (θ = 0). */
+  let raised = false;
+  // Under the field: what its one decimal cannot show, or why 0 became 10⁻¹².
+  const thetaNote = h('p', { className: 'readout-caption theta-note', role: 'status' });
   const decade = new ProgressSlider({
     label: { pt: 'Ângulos pequenos: log₁₀ θ', en: 'Small angles: log₁₀ θ' },
     max: LOG_MAX - LOG_MIN,
@@ -155,12 +164,8 @@ mountSlide((context) => {
   const presets = h(
     'div',
     { className: 'button-row' },
-    ...[1e-2, 1e-4, 1e-8, Math.PI].map((value) => {
-      const button = h(
-        'button',
-        { type: 'button' },
-        value === Math.PI ? 'θ = π' : `θ = ${scientific(value)}`,
-      );
+    ...PRESETS.map((value) => {
+      const button = h('button', { type: 'button' });
       button.addEventListener('click', () => {
         values.theta = value;
         changed();
@@ -168,6 +173,12 @@ mountSlide((context) => {
       return button;
     }),
   );
+  /** The presets' names, in the reader's notation (0,0100 or 0.0100). */
+  const namePresets = () =>
+    PRESETS.forEach((value, i) => {
+      const button = presets.children[i];
+      if (button) button.textContent = value === Math.PI ? 'θ = π' : `θ = ${scientific(value)}`;
+    });
 
   // ——— Readouts ———
   const qLine = h('p', { className: 'readout-line recovered-q' });
@@ -184,7 +195,12 @@ mountSlide((context) => {
     const thetaText =
       recovered.theta === null ? undefinedText(recovered) : `${scientific(recovered.theta)} rad`;
     const error = recovered.theta === null ? null : relativeError(recovered.theta, values.theta);
-    const axisText = recovered.axis ? formatTuple(recovered.axis, 4) : undefinedText(recovered);
+    // acos's axis is v / sin(θ/2) with its own θ: when that θ is off, so is the axis's length.
+    const length = recovered.axis ? Math.hypot(...recovered.axis) : 1;
+    const axisText = recovered.axis
+      ? formatTuple(recovered.axis, 4) +
+        (Math.abs(length - 1) > 1e-4 ? ` · |a| = ${formatNumber(length, 4)}` : '')
+      : undefinedText(recovered);
     const axisError =
       recovered.axis === null
         ? null
@@ -198,7 +214,8 @@ mountSlide((context) => {
               ),
             ),
           );
-    const bad = (error ?? 1) > 1e-3 || axisError === null || axisError > 1e-3;
+    const bad =
+      (error ?? 1) > 1e-3 || axisError === null || axisError > 1e-3 || Math.abs(length - 1) > 1e-3;
     return h(
       'tr',
       { className: `${className}${bad ? ' failing' : ''}` },
@@ -216,12 +233,32 @@ mountSlide((context) => {
         : { pt: 'indefinido (0/0)', en: 'undefined (0/0)' },
     );
 
-  function update(fromAngle = false): void {
+  function update(fromAngle = false, speak = true): void {
     q = quatFromAxisAngleIn(values.axis, values.theta, values.precision);
     byAcos = axisAngleByAcos(q, values.precision);
     byAtan2 = axisAngleByAtan2(q, values.precision);
-    if (!fromAngle) angleSlider.set(values.theta);
+    if (!fromAngle) {
+      angleSlider.set(values.theta);
+      raised = false;
+    }
     decade.set(Math.log10(values.theta) - LOG_MIN);
+    namePresets();
+    const hidden = radiansToUnits(values.theta) < (getUnits() === 'deg' ? 0.05 : 0.0005);
+    thetaNote.textContent = raised
+      ? t({
+          pt: 'θ = 0 não tem eixo: a demonstração usa o menor ângulo que mostra, 10⁻¹² rad.',
+          en: 'θ = 0 has no axis: the demo takes the smallest angle it shows, 10⁻¹² rad.',
+        })
+      : hidden
+        ? t(
+            {
+              pt: 'O campo arredonda para 0: θ = {theta} rad (o controle abaixo dá a escala).',
+              en: 'The field rounds it to 0: θ = {theta} rad (the slider below gives the scale).',
+            },
+            { theta: scientific(values.theta) },
+          )
+        : '';
+    thetaNote.hidden = thetaNote.textContent === '';
     qLine.textContent = t(
       { pt: 'q = {q} (para θ = {theta} rad)', en: 'q = {q} (for θ = {theta} rad)' },
       { q: formatQuaternion(q, 6), theta: scientific(values.theta) },
@@ -295,7 +332,7 @@ mountSlide((context) => {
               en: 'At this angle both formulas agree.',
             });
     stage?.requestRender();
-    context.announce(verdict.textContent);
+    if (speak) context.announce(verdict.textContent);
   }
 
   // ——— The plot: both formulas' error over θ from 10⁻¹² to 2π ———
@@ -348,6 +385,7 @@ mountSlide((context) => {
       {},
       legend({ pt: 'A rotação', en: 'The rotation' }),
       angleSlider.element,
+      thetaNote,
       decade.element,
       presets,
       precision.element,
@@ -355,6 +393,13 @@ mountSlide((context) => {
   );
   context.readouts.append(
     heading({ pt: 'De volta ao eixo e ao ângulo', en: 'Back to axis and angle' }),
+    paragraph(
+      {
+        pt: 'No desenho, a seta escura é o eixo verdadeiro; a vermelha, mais grossa, é o eixo que a fórmula da aula recupera (some quando ela dá 0/0).',
+        en: 'In the picture, the dark arrow is the true axis; the red, thicker one is the axis the lecture’s formula recovers (gone when it gives 0/0).',
+      },
+      'readout-caption',
+    ),
     qLine,
     q0Line,
     verdict,
@@ -377,6 +422,8 @@ mountSlide((context) => {
   );
   update();
   void refreshPlot();
+  // The readouts and the table follow the language and the units like the widgets do.
+  onPreferencesChange(() => update(true, false));
 
   return {
     dispose() {

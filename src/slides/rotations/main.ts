@@ -10,6 +10,7 @@ import { MeshRenderer } from '../../gl/renderer';
 import { h } from '../../ui/dom';
 import { formatNumber } from '../../ui/format';
 import { heading, legend } from '../../ui/localized';
+import { onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
 import { axisLabels, createStage } from '../../ui/stage';
 import { t } from '../../ui/strings';
@@ -233,6 +234,8 @@ mountSlide((context) => {
     tipText,
   );
   updateReadouts();
+  // The lines written here follow the language and the units like the widgets do.
+  onPreferencesChange(() => updateReadouts(false));
 
   return {
     dispose() {
