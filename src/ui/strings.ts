@@ -51,8 +51,8 @@ export const STRINGS = {
     en: 'a rotation, up to rounding',
   },
   dragHint: {
-    pt: 'Arraste para girar a câmera; use os controles ou o teclado para o resto.',
-    en: 'Drag to orbit the camera; use the controls or the keyboard for the rest.',
+    pt: 'Arraste para girar a câmera; o resto se faz nos controles, com o mouse ou o teclado.',
+    en: 'Drag to orbit the camera; the controls do the rest, by mouse or keyboard.',
   },
 } as const satisfies Record<string, Bilingual>;
 

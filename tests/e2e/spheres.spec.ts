@@ -19,7 +19,7 @@ async function open(page: Page, query = ''): Promise<string[]> {
 const walkLine = (page: Page, name: string) => page.locator(`.walk-lines .${name}`);
 
 test.describe('spheres', () => {
-  test('once around in steps of 360°/N comes home: the same R, but q = −q₀; twice around, q₀', async ({
+  test('once around in steps of 360°/N comes home: the same R, but −q; twice around, q again', async ({
     page,
   }) => {
     const problems = await open(page, '&step=30');
@@ -31,12 +31,14 @@ test.describe('spheres', () => {
     await expect(walkLine(page, 'distance-back')).toHaveText(
       'Distance to the start: 0.0° (along the great circle)',
     );
-    await expect(walkLine(page, 'compared-line')).toContainText('q = −q₀');
+    await expect(walkLine(page, 'compared-line')).toContainText(
+      'but with −q, the opposite of the starting q',
+    );
     await expect(entries).toHaveText(before);
     await around.click();
     await expect(page.locator('.walk-lines')).toContainText('Walked: 720.0° of arc');
     await expect(walkLine(page, 'compared-line')).toHaveText(
-      'Compared with the start: the same pose, q = q₀',
+      'Compared with the start: the same pose, with the starting q',
     );
     // Starting afresh here clears the odometer.
     await page.getByRole('button', { name: 'Start from here' }).click();

@@ -212,7 +212,10 @@ mountSlide((context) => {
   };
   const presets = presetRow({ pt: 'Exemplos', en: 'Examples' }, [
     {
-      label: { pt: 'Rx(90°), Ry(90°): o da aula', en: 'Rx(90°), Ry(90°): the lecture’s' },
+      label: {
+        pt: 'Rx(90°), Ry(90°): o exemplo da aula',
+        en: 'Rx(90°), Ry(90°): the lecture’s example',
+      },
       apply: preset(0, 90, 1, 90),
     },
     { label: { pt: 'Mesmo eixo', en: 'Same axis' }, apply: preset(2, 30, 2, 60) },

@@ -226,8 +226,8 @@ mountSlide((context) => {
     {
       orbit: false,
       hint: {
-        pt: 'Arraste sobre a esfera para girar a chave selecionada (o avião mostra essa chave enquanto você gira).',
-        en: 'Drag on the sphere to turn the selected key (the airplane shows that key while you turn it).',
+        pt: 'Arraste sobre a esfera para girar a chave selecionada (o avião mostra essa chave enquanto você gira); com o foco no desenho, as setas, Q e E também a giram.',
+        en: 'Drag on the sphere to turn the selected key (the airplane shows that key while you turn it); with the picture focused, the arrow keys, Q and E turn it too.',
       },
     },
   );

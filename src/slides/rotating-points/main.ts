@@ -384,8 +384,8 @@ mountSlide((context) => {
       { half },
     );
     notes.inverse.textContent = t({
-      pt: 'unitário: a inversa é o conjugado ⟨r₀, −r⟩',
-      en: 'unit: the inverse is the conjugate ⟨r₀, −r⟩',
+      pt: 'unitário: a inversa é o conjugado ⟨r₀, −rᵥ⟩',
+      en: 'unit: the inverse is the conjugate ⟨r₀, −rᵥ⟩',
     });
     notes.p.textContent = t({
       pt: 'o ponto como quatérnio puro',

@@ -624,10 +624,13 @@ mountSlide((context) => {
         !rotationBack
           ? t({ pt: 'outra pose', en: 'another pose' })
           : dot4(pose, home) > 0
-            ? t({ pt: 'a mesma pose, q = q₀', en: 'the same pose, q = q₀' })
+            ? t({
+                pt: 'a mesma pose, com o q da partida',
+                en: 'the same pose, with the starting q',
+              })
             : t({
-                pt: 'a mesma pose, mas q = −q₀ (a mesma rotação; veja o próximo slide)',
-                en: 'the same pose, but q = −q₀ (the same rotation; see the next slide)',
+                pt: 'a mesma pose, mas com −q, o oposto do q da partida (a mesma rotação; veja o próximo slide)',
+                en: 'the same pose, but with −q, the opposite of the starting q (the same rotation; see the next slide)',
               }),
         'compared-line',
       ),
