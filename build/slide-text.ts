@@ -25,7 +25,8 @@
  *   start), `> note:` asides (which may hold paragraphs, lists and math). Lists do not nest.
  * - Inline: `**bold**`, `*emphasis*`, `` `code` ``, `[text](url)` with an `http(s)://`, `./` or
  *   `../` URL, `$inline math$`, `$$display math$$` (which may span lines, blank ones included).
- *   Punctuation written right after a short inline formula (`$q$.`) is kept on its line with it.
+ *   Punctuation written right after a short inline formula (`$q$.`), and a "(" right before it,
+ *   are kept on its line with it.
  * - A backslash before ASCII punctuation makes it literal: `\$`, `\*`, `\[`, `\\`, and `1\.` or
  *   `\-` at the start of a line that is not a list item. Inside math the TeX goes to KaTeX as is
  *   (so `\$` there is TeX's dollar sign and does not end the formula).
@@ -423,14 +424,19 @@ function inline(lines: readonly Line[], ctx: Context): { html: string; onlyDispl
       const start = i;
       const tex = text.slice(i + delimiter.length, close);
       i = close + delimiter.length;
-      // Punctuation right after a short inline formula stays on its line: Chromium would break
-      // between KaTeX's box and a "." (even across a word joiner), leaving it alone at the next
-      // line's start. A long formula keeps its own breaks (a phone needs them).
-      const stuck =
-        display || tex.length > NO_BREAK_TEX ? '' : (TRAILING.exec(text.slice(i)) ?? [''])[0];
+      // Punctuation right after a short inline formula, and a "(" right before it, stay on its
+      // line: Chromium would break between KaTeX's box and a "." (even across a word joiner),
+      // leaving it alone at the next line's start. A long formula keeps its own breaks (a phone
+      // needs them).
+      const short = !display && tex.length <= NO_BREAK_TEX;
+      const stuck = short ? (TRAILING.exec(text.slice(i)) ?? [''])[0] : '';
+      const out = top().out;
+      const before = out[out.length - 1] ?? '';
+      const opening = short && before.endsWith('(') ? '(' : '';
+      if (opening) out[out.length - 1] = before.slice(0, -1);
       emit(
-        stuck
-          ? `<span class="no-break">${math(start, tex, false)}${escapeHtml(stuck)}</span>`
+        stuck || opening
+          ? `<span class="no-break">${opening}${math(start, tex, false)}${escapeHtml(stuck)}</span>`
           : math(start, tex, display),
       );
       i += stuck.length;

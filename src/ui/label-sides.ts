@@ -9,12 +9,19 @@ import type { PlacedLabel, StageLabel } from './stage';
 const EM = 15.2;
 const LETTER = 0.62;
 const HEIGHT = 1.25;
-/** Where the box's corner may sit from the point, in em: right or left, above or below. */
+/**
+ * Where the box's corner may sit from the point, in em: right or left, above or below, and the
+ * same a step farther out for a crowded picture (a phone's), tried in that order.
+ */
 const SIDES = [
   [0.4, -1.3],
   [0.4, 0.1],
   [-0.4, -1.3],
   [-0.4, 0.1],
+  [1.1, -2],
+  [1.1, 0.8],
+  [-1.1, -2],
+  [-1.1, 0.8],
 ] as const;
 
 interface Box {

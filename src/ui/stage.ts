@@ -76,11 +76,15 @@ export interface StageOptions {
   readonly hint?: Bilingual;
 }
 
-/** Labels X, Y, Z at the tips of axis arrows of the given length, placed at `origin`. */
+/**
+ * Labels x, y, z at the tips of the world's axis arrows of the given length, placed at `origin`:
+ * lower case, as the site writes the world's fixed axes (upper case is a body's, in the Euler
+ * sequences' convention).
+ */
 export function axisLabels(length: number, origin: ReadonlyVec3 = [0, 0, 0]): StageLabel[] {
   const reach = length * 1.12;
   return (['x', 'y', 'z'] as const).map((axis, i) => ({
-    text: axis.toUpperCase(),
+    text: axis,
     className: `axis-${axis}`,
     at: () => [
       origin[0] + (i === 0 ? reach : 0),

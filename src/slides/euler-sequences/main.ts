@@ -182,7 +182,7 @@ mountSlide((context) => {
     className: 'panel-label',
     at: () => {
       const c = centres[i] as [number, number, number];
-      return [c[0], c[1], c[2] + 1.55];
+      return [c[0], c[1], c[2] + 1.75];
     },
   });
   const worldLabels = (i: number): StageLabel[] =>

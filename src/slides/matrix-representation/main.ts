@@ -235,12 +235,12 @@ mountSlide((context) => {
     columnsLine.replaceChildren(
       t({ pt: 'Colunas da média: ', en: 'Columns of the average: ' }),
       ...lengths.flatMap((length, i) => [
+        i > 0 ? t({ pt: '; ', en: ', ' }) : '',
         h(
           'span',
           { className: Math.abs(length - 1) < 1e-6 ? 'check' : 'check bad' },
           `|c${'₁₂₃'[i]}| = ${formatNumber(length, 3)}`,
         ),
-        ' ',
       ]),
     );
     const slerpDet = determinant(slerpMatrix);

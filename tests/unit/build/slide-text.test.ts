@@ -162,6 +162,9 @@ describe('math', () => {
         `<span class="no-break">${renderMath('p', false)}).</span></p>`,
     );
     expect(en('Spaced $q$ . out')).toBe(`<p>Spaced ${renderMath('q', false)} . out</p>`);
+    expect(en('six conditions ($R R^T = I$). Then')).toBe(
+      `<p>six conditions <span class="no-break">(${renderMath('R R^T = I', false)}).</span> Then</p>`,
+    );
     const long = 'q = \\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,\\mathbf{u}';
     expect(en(`So $${long}$.`)).not.toContain('no-break');
     expect(en('$$x$$.')).not.toContain('no-break');
