@@ -38,7 +38,7 @@ const widthOf = (label: StageLabel) => (label.text.length * LETTER + 0.3) * EM;
 
 /**
  * Moves the labels `moves` picks to their best side, in order, each seeing those moved before it
- * where they went and the others where the stage put them (its labels' margins in site.css).
+ * where they went and the others where the stage puts them (its labels' margins in site.css).
  */
 export function spreadLabels(
   placed: readonly PlacedLabel[],
@@ -70,8 +70,9 @@ export function spreadLabels(
       }
     }
     boxes.set(entry, best);
-    const style = entry.element.style;
-    style.margin = '0';
-    style.transform = `translate(${best.left.toFixed(1)}px, ${best.top.toFixed(1)}px)`;
+    // The stage puts the element at (x, y): here the box's corner, with no margins of its own.
+    entry.x = best.left;
+    entry.y = best.top;
+    if (entry.element.style.margin !== '0px') entry.element.style.margin = '0px';
   }
 }

@@ -36,7 +36,10 @@ export interface StageLabel {
   readonly color?: string;
 }
 
-/** A label as the last frame placed it: its point at (x, y), CSS pixels over the canvas. */
+/**
+ * A label as the frame places it: at (x, y), CSS pixels over the canvas, where its point projects
+ * unless `onLabelsPlaced` moves it.
+ */
 export interface PlacedLabel {
   readonly label: StageLabel;
   /** Hidden when its point is behind the camera. */
@@ -57,7 +60,7 @@ export interface Stage {
   framesDrawn(): number;
   /** Called after the reader drags the camera. */
   onCameraChange: (() => void) | null;
-  /** Called in each frame once the labels are placed, to move some aside (label-sides.ts). */
+  /** Called in each frame once the labels' points are projected, to move some (label-sides.ts). */
   onLabelsPlaced: ((labels: readonly PlacedLabel[]) => void) | null;
   /**
    * Asked first on each primary pointer press on the canvas: returning true keeps the press for the
@@ -197,11 +200,14 @@ export function createStage(
       const visible = w > 0;
       element.hidden = !visible;
       if (!visible) continue;
-      const x = (entry.x = (((clip[0] as number) / w + 1) / 2) * canvas.clientWidth);
-      const y = (entry.y = ((1 - (clip[1] as number) / w) / 2) * canvas.clientHeight);
-      element.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+      entry.x = (((clip[0] as number) / w + 1) / 2) * canvas.clientWidth;
+      entry.y = ((1 - (clip[1] as number) / w) / 2) * canvas.clientHeight;
     }
     stage.onLabelsPlaced?.(labels);
+    // One write per label and frame (a second, moving it back, would restyle them every frame).
+    for (const { element, x, y } of labels)
+      if (!element.hidden)
+        element.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
   };
 
   const stage: Stage = {

@@ -8,11 +8,8 @@ function placed(text: string, x: number, y: number, hidden = false): PlacedLabel
   return { label: { text, className: '', at: () => [0, 0, 0] }, element, x, y };
 }
 
-/** The corner a moved label was put at, from its transform. */
-const corner = (entry: PlacedLabel) =>
-  (/translate\((-?[\d.]+)px, (-?[\d.]+)px\)/.exec(entry.element.style.transform) ?? [])
-    .slice(1)
-    .map(Number);
+/** Where the stage will put a label's element: a moved label's box corner. */
+const corner = (entry: PlacedLabel) => [entry.x, entry.y];
 
 describe('spreadLabels', () => {
   it('puts a moving label above and right of its point when nothing is there', () => {
@@ -22,8 +19,8 @@ describe('spreadLabels', () => {
     const [left = NaN, top = NaN] = corner(walker);
     expect(left).toBeGreaterThan(100);
     expect(top).toBeLessThan(100);
-    expect(walker.element.style.margin).toBe('0');
-    expect(far.element.style.transform).toBe('');
+    expect(walker.element.style.margin).toBe('0px');
+    expect(corner(far)).toEqual([400, 400]);
   });
 
   it('takes another side when a label sits above and right of it', () => {
@@ -44,6 +41,6 @@ describe('spreadLabels', () => {
     const [left = NaN, top = NaN] = corner(walker);
     expect(left).toBeGreaterThan(100);
     expect(top).toBeLessThan(100);
-    expect(behind.element.style.transform).toBe('');
+    expect(corner(behind)).toEqual([112, 88]);
   });
 });
