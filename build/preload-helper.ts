@@ -4,7 +4,7 @@
  * also handles CSP nonces, CSS already linked by other means, relative bases and a
  * `vite:preloadError` event: 0.97 KB gzip on every page with a lazy part (the plots, the
  * exercise's editor, the OBJ reader), none of which this site uses. This one does what the site
- * needs, in about 0.2 KB: style sheets linked and waited for (uPlot's, before its chart is
+ * needs, in 0.29 KB: style sheets linked and waited for (uPlot's, before its chart is
  * built), chunks asked for with `modulepreload` so they load in parallel, each once.
  *
  * It relies on the helper's module id and its signature, `__vitePreload(load, deps)`, where deps
