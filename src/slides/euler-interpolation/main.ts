@@ -61,9 +61,9 @@ const deg = (d: number) => (d * Math.PI) / 180;
 
 /**
  * The sequences offered: the 6 Tait–Bryan orders and one of each pair of proper Euler orders (XZX,
- * YZY and ZYZ trace the same paths as XYX, YXY and ZXZ: their outer angles differ by a constant
- * quarter turn). Intrinsic only: extrinsic zyx is intrinsic XYZ with the angles reversed, the same
- * path.
+ * YZY and ZYZ trace the same paths as XYX, YXY and ZXZ in the 'short' mode, their outer angles
+ * differing by a constant quarter turn; in 'raw', or with an end at their lock, they can part).
+ * Intrinsic only: extrinsic zyx is intrinsic XYZ with the angles reversed, the same path.
  */
 const SEQUENCES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'XYX', 'YXY', 'ZXZ'] as const;
 type Sequence = (typeof SEQUENCES)[number];

@@ -6,9 +6,11 @@ import {
   hamilton,
   quatFromAxisAngle,
   quatFromEuler,
+  randomUnitQuat,
   rotateVec3,
   rotationAngleBetween,
   sameRotation,
+  seededRandom,
   type EulerSequence,
 } from '../../../../src/math';
 import {
@@ -69,7 +71,7 @@ describe('Euler interpolation', () => {
           expect(Math.hypot(p[0]! - r[0]!, p[1]! - r[1]!, p[2]! - r[2]!)).toBeGreaterThan(0.01);
   });
 
-  it('draws the same path for intrinsic XYZ and extrinsic zyx, and for XYX and XZX', () => {
+  it('draws the same path for intrinsic XYZ and extrinsic zyx, and for XYX and XZX (short mode)', () => {
     const pairs: [EulerSequence, EulerSequence][] = [
       ['XYZ', 'zyx'],
       ['ZYX', 'xyz'],
@@ -82,6 +84,48 @@ describe('Euler interpolation', () => {
       const r = eulerPath(eulerLerp(A, B, other, 'short'));
       for (let i = 0; i <= 16; i++)
         expect(sameRotation(p(q4(), i / 16), r(q4(), i / 16), 1e-9)).toBe(true);
+    }
+  });
+
+  // What the slide's note says of XZX, YZY and ZYZ beside XYX, YXY and ZXZ.
+  const samePath = (
+    a: quat,
+    b: quat,
+    one: EulerSequence,
+    other: EulerSequence,
+    wrap: AngleWrap,
+  ) => {
+    const p = eulerPath(eulerLerp(a, b, one, wrap));
+    const r = eulerPath(eulerLerp(a, b, other, wrap));
+    return Array.from({ length: 17 }, (_, i) => i / 16).every((t) =>
+      sameRotation(p(q4(), t), r(q4(), t), 1e-9),
+    );
+  };
+
+  it('parts XYX from XZX when the numbers are interpolated as they are, but never zyx from XYZ', () => {
+    // The starting example: XYX's first angle goes −31° → −100°, XZX's −121° → 170° (the long way).
+    expect(samePath(A, B, 'XYX', 'XZX', 'raw')).toBe(false);
+    expect(samePath(A, B, 'ZXZ', 'ZYZ', 'raw')).toBe(false);
+    // About 6 in 10 random pairs part; the reversed extrinsic sequence never does.
+    const random = seededRandom(7);
+    let parted = 0;
+    for (let k = 0; k < 200; k++) {
+      const a = randomUnitQuat(q4(), random);
+      const b = randomUnitQuat(q4(), random);
+      if (!samePath(a, b, 'ZXZ', 'ZYZ', 'raw')) parted++;
+      expect(samePath(a, b, 'XYZ', 'zyx', 'raw')).toBe(true);
+      expect(samePath(a, b, 'ZXZ', 'ZYZ', 'short')).toBe(true);
+    }
+    expect(parted / 200).toBeGreaterThan(0.5);
+    expect(parted / 200).toBeLessThan(0.7);
+  });
+
+  it('can part XYX from XZX in both modes when an end is at their lock (the identity)', () => {
+    const identity = ypr(0, 0, 0);
+    for (const wrap of ['short', 'raw'] as const) {
+      // "Yaw only" and "Half a roll" start at the identity, where only a sum of outer angles counts.
+      expect(samePath(identity, ypr(120, 0, 0), 'XYX', 'XZX', wrap)).toBe(false);
+      expect(samePath(identity, ypr(0, 0, 170), 'ZXZ', 'ZYZ', wrap)).toBe(false);
     }
   });
 });
