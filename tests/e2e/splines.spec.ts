@@ -58,6 +58,22 @@ test.describe('lerp-slerp', () => {
     await field.press('Enter');
     await expect.poll(() => number(page, row('lerp'), 'norm')).toBeCloseTo(1, 6);
     await expect(page.locator(row('slerp')).locator('td').nth(2)).toHaveText('0,0°');
+
+    // Keys 20° apart across ±180°: A · B < 0, so B gives way to B′ = −B and A · B′ = cos Ω.
+    const keys = page.locator('.readout-line').filter({ hasText: 'cos Ω' });
+    await expect(keys).toContainText('A · B = cos Ω, com Ω = 45,0°');
+    const yaw = (key: string) =>
+      page.getByRole('group', { name: `Chave ${key}` }).getByRole('textbox', { name: /^Guinada/ });
+    for (const [key, value] of [
+      ['A', '-170'],
+      ['B', '170'],
+    ] as const) {
+      await yaw(key).fill(value);
+      await yaw(key).press('Enter');
+    }
+    await expect(keys).toContainText('B′ = −B');
+    await expect(keys).toContainText('A · B′ = cos Ω, com Ω = 10,0°');
+    await expect(keys).not.toContainText('A · B =');
   });
 });
 

@@ -225,23 +225,19 @@ mountSlide((context) => {
       row.dataset.speedMax = Math.max(...speeds).toFixed(6);
       row.dataset.normMin = Math.min(...curves.norm[method]).toFixed(6);
     }
+    // After the flip the dot product that gives Ω is A · B′, with B′ = −B: A · B itself is −cos Ω.
     const omegaS3 = Math.acos(Math.min(1, dot4(a, bAligned)));
     keysLine.textContent = t(
-      {
-        pt: 'A · B = cos Ω, com Ω = {omega} em S³: de A a B são {turn} em 3D. {flip}',
-        en: 'A · B = cos Ω, with Ω = {omega} on S³: from A to B is {turn} in 3D. {flip}',
-      },
-      {
-        omega: formatAngle(omegaS3),
-        turn: formatAngle(2 * omegaS3),
-        flip:
-          dot4(a, b) < 0
-            ? t({
-                pt: 'A · B < 0, então B foi trocado por −B (o arco curto).',
-                en: 'A · B < 0, so B was replaced by −B (the short arc).',
-              })
-            : '',
-      },
+      dot4(a, b) < 0
+        ? {
+            pt: 'A · B < 0, então B é trocado por B′ = −B (o arco curto): A · B′ = cos Ω, com Ω = {omega} em S³, e de A a B são {turn} em 3D.',
+            en: 'A · B < 0, so B is replaced by B′ = −B (the short arc): A · B′ = cos Ω, with Ω = {omega} on S³, and from A to B is {turn} in 3D.',
+          }
+        : {
+            pt: 'A · B = cos Ω, com Ω = {omega} em S³: de A a B são {turn} em 3D.',
+            en: 'A · B = cos Ω, with Ω = {omega} on S³: from A to B is {turn} in 3D.',
+          },
+      { omega: formatAngle(omegaS3), turn: formatAngle(2 * omegaS3) },
     );
     const nlerpSpeeds = curves.speed.nlerp;
     speedLine.textContent = t(
