@@ -19,15 +19,20 @@ async function open(page: Page, query = ''): Promise<string[]> {
 const walkLine = (page: Page, name: string) => page.locator(`.walk-lines .${name}`);
 
 test.describe('spheres', () => {
-  test('once around in steps of 360°/N comes home: the same R, but −q; twice around, q again', async ({
+  test('once around in steps of 360°/N, from the start even after a walk, comes home: the same R, but −q; twice around, q again', async ({
     page,
   }) => {
     const problems = await open(page, '&step=30');
     const entries = page.locator('.matrix-readout .value');
     const before = await entries.allTextContents();
+    // A walk first, away from the start and turned: the lap goes back to the start before it sets out.
+    for (const name of [/Forward/, /Turn left/, /Forward/])
+      await page.getByRole('button', { name }).click();
+    await expect(walkLine(page, 'distance-back')).not.toContainText(': 0.0°');
     const around = page.getByRole('button', { name: 'Once around, straight ahead' });
     await around.click();
     await expect(page.locator('.walk-lines')).toContainText('Walked: 360.0° of arc');
+    await expect(page.locator('.walk-lines')).toContainText('Turns made Σ: 0.0°');
     await expect(walkLine(page, 'distance-back')).toHaveText(
       'Distance to the start: 0.0° (along the great circle)',
     );
@@ -85,6 +90,8 @@ test.describe('spheres', () => {
     page,
   }) => {
     const problems = await open(page);
+    // A step away first: the triangle too sets out from the start.
+    await page.getByRole('button', { name: /Forward/ }).click();
     await page.getByRole('button', { name: 'Triangle of three right angles' }).click();
     await expect(page.locator('.walk-lines')).toContainText('Turns made Σ: +270.0°');
     await expect(walkLine(page, 'distance-back')).toHaveText(

@@ -423,31 +423,6 @@ mountSlide((context) => {
       changed();
     },
   });
-  const around = actionButton(
-    { pt: 'Uma volta inteira em frente', en: 'Once around, straight ahead' },
-    () => {
-      const steps: { kind: MoveKind; size: number }[] = [];
-      let left = 2 * Math.PI;
-      while (left > 1e-12) {
-        const size = Math.min(values.step, left);
-        steps.push({ kind: 'forward', size });
-        left -= size;
-      }
-      walk(steps);
-    },
-  );
-  const triangle = actionButton(
-    { pt: 'Triângulo de três ângulos retos', en: 'Triangle of three right angles' },
-    () => {
-      const steps: { kind: MoveKind; size: number }[] = [];
-      for (let k = 0; k < 3; k++)
-        steps.push(
-          { kind: 'forward', size: Math.PI / 2 },
-          { kind: 'turn-left', size: Math.PI / 2 },
-        );
-      walk(steps);
-    },
-  );
   const restart = (to: ReadonlyQuat) => {
     queue.length = 0;
     animation = null;
@@ -461,6 +436,41 @@ mountSlide((context) => {
     trailChanged = true;
     changed();
   };
+  /**
+   * The ready-made walks set out from the start, so that they end there as the text says (distance
+   * 0): a walker elsewhere goes back first, with the counters cleared. One already back at the
+   * start (after a lap, with q or −q) goes on from there, so that a second lap brings q back.
+   */
+  const fromStart = () => {
+    if (!sameRotation(pose, home, 1e-6)) restart(Float64Array.from(home));
+  };
+  const around = actionButton(
+    { pt: 'Uma volta inteira em frente', en: 'Once around, straight ahead' },
+    () => {
+      fromStart();
+      const steps: { kind: MoveKind; size: number }[] = [];
+      let left = 2 * Math.PI;
+      while (left > 1e-12) {
+        const size = Math.min(values.step, left);
+        steps.push({ kind: 'forward', size });
+        left -= size;
+      }
+      walk(steps);
+    },
+  );
+  const triangle = actionButton(
+    { pt: 'Triângulo de três ângulos retos', en: 'Triangle of three right angles' },
+    () => {
+      fromStart();
+      const steps: { kind: MoveKind; size: number }[] = [];
+      for (let k = 0; k < 3; k++)
+        steps.push(
+          { kind: 'forward', size: Math.PI / 2 },
+          { kind: 'turn-left', size: Math.PI / 2 },
+        );
+      walk(steps);
+    },
+  );
   const startHere = actionButton({ pt: 'Começar daqui', en: 'Start from here' }, () =>
     restart(Float64Array.from(pose)),
   );
