@@ -60,6 +60,8 @@ test.describe('lerp-slerp', () => {
     await expect(page.locator(row('slerp')).locator('td').nth(2)).toHaveText('0,0°');
 
     // Keys 20° apart across ±180°: A · B < 0, so B gives way to B′ = −B and A · B′ = cos Ω.
+    // The header's separators are the readouts' own: "; " between pt-BR numbers.
+    await expect(page.locator('.race-table thead')).toContainText('⟨q0; (q1; q2; q3)⟩');
     const keys = page.locator('.readout-line').filter({ hasText: 'cos Ω' });
     await expect(keys).toContainText('A · B = cos Ω, com Ω = 45,0°');
     const yaw = (key: string) =>

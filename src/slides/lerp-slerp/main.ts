@@ -202,7 +202,7 @@ mountSlide((context) => {
     for (const m of METHODS) samplers[m](at[m], time);
     const texts: Bilingual[] = [
       { pt: 'Método', en: 'Method' },
-      { pt: 'q(t) = ⟨q0; (q1, q2, q3)⟩', en: 'q(t) = ⟨q0, (q1, q2, q3)⟩' },
+      { pt: 'q(t) = ⟨q0; (q1; q2; q3)⟩', en: 'q(t) = ⟨q0, (q1, q2, q3)⟩' },
       { pt: '|q(t)|', en: '|q(t)|' },
       { pt: 'Giro desde A', en: 'Turned from A' },
       { pt: '|ω| (por unidade de t)', en: '|ω| (per unit of t)' },
@@ -226,16 +226,17 @@ mountSlide((context) => {
       row.dataset.normMin = Math.min(...curves.norm[method]).toFixed(6);
     }
     // After the flip the dot product that gives Ω is A · B′, with B′ = −B: A · B itself is −cos Ω.
+    // No-break spaces keep each dot product on one line.
     const omegaS3 = Math.acos(Math.min(1, dot4(a, bAligned)));
     keysLine.textContent = t(
       dot4(a, b) < 0
         ? {
-            pt: 'A · B < 0, então B é trocado por B′ = −B (o arco curto): A · B′ = cos Ω, com Ω = {omega} em S³, e de A a B são {turn} em 3D.',
-            en: 'A · B < 0, so B is replaced by B′ = −B (the short arc): A · B′ = cos Ω, with Ω = {omega} on S³, and from A to B is {turn} in 3D.',
+            pt: 'A · B < 0, então B é trocado por B′ = −B (o arco curto): A\u00a0·\u00a0B′ = cos Ω, com Ω = {omega} em S³, e de A a B são {turn} em 3D.',
+            en: 'A · B < 0, so B is replaced by B′ = −B (the short arc): A\u00a0·\u00a0B′ = cos Ω, with Ω = {omega} on S³, and from A to B is {turn} in 3D.',
           }
         : {
-            pt: 'A · B = cos Ω, com Ω = {omega} em S³: de A a B são {turn} em 3D.',
-            en: 'A · B = cos Ω, with Ω = {omega} on S³: from A to B is {turn} in 3D.',
+            pt: 'A\u00a0·\u00a0B = cos Ω, com Ω = {omega} em S³: de A a B são {turn} em 3D.',
+            en: 'A\u00a0·\u00a0B = cos Ω, with Ω = {omega} on S³: from A to B is {turn} in 3D.',
           },
       { omega: formatAngle(omegaS3), turn: formatAngle(2 * omegaS3) },
     );
