@@ -63,6 +63,11 @@ test.describe('euler-interpolation', () => {
     // A yaw is a ZYX path too: there both agree; XYZ and ZXZ too (Z is their last or first axis).
     expect(await data(page, 'ZYX', 'turned')).toBeCloseTo(await data(page, 'slerp', 'turned'), 4);
     await expect.poll(() => new URL(page.url()).searchParams.get('byaw')).toBe('120');
+    // Half the yaw at t = 0.5: q = (cos 30°, 0, 0, sin 30°), written in each language's own way.
+    const quaternion = row(page, 'slerp').locator('.path-quaternion');
+    await expect(quaternion).toHaveText('q = (0,866; 0,000; 0,000; 0,500)');
+    await page.getByRole('button', { name: 'EN', exact: true }).click();
+    await expect(quaternion).toHaveText('q = (0.866, 0.000, 0.000, 0.500)');
   });
 
   test('near gimbal lock ZYX takes a long detour and says so', async ({ page }) => {

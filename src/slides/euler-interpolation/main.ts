@@ -27,7 +27,7 @@ import { quatFromEuler, eulerFromQuat } from '../../math/euler';
 import { randomUnitQuat, seededRandom } from '../../math/random';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
+import { formatAngle, formatNumber, formatTuple } from '../../ui/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/localized';
 import { getLanguage, onPreferencesChange } from '../../ui/preferences';
 import { mountSlide } from '../../ui/shell';
@@ -524,7 +524,7 @@ mountSlide((context) => {
     const w = q[3] as number;
     // The sign of q is the path's own (q and −q turn alike); shown with q0 ≥ 0 to compare rows.
     const s = w < 0 ? -1 : 1;
-    return `(${[w, q[0] as number, q[1] as number, q[2] as number].map((c) => formatNumber(s * c, 3)).join('; ')})`;
+    return formatTuple([s * w, s * (q[0] as number), s * (q[1] as number), s * (q[2] as number)]);
   };
 
   /** The rows that change with A, B and the sequences (lengths), rebuilt then. */
