@@ -30,6 +30,9 @@
  * - A backslash before ASCII punctuation makes it literal: `\$`, `\*`, `\[`, `\\`, and `1\.` or
  *   `\-` at the start of a line that is not a list item. Inside math the TeX goes to KaTeX as is
  *   (so `\$` there is TeX's dollar sign and does not end the formula).
+ * - Straight quotes in prose are written curly: `"…"` as “…” and `'` as ’ (‘ where it opens a word),
+ *   as the rest of the site writes them; in code and math they stay as they are, and `\"` or `\'`
+ *   keeps one straight.
  * - All text is HTML-escaped; the only markup in the output is what this converter writes.
  */
 import { readFileSync } from 'node:fs';
@@ -350,6 +353,28 @@ function isSpace(c: string | undefined): boolean {
   return c === undefined || /\s/.test(c);
 }
 
+/** A quote after a space, the start or an opening bracket opens; one before a space, the end or
+ * punctuation closes; a double one between a dash (or `*`) and a word opens. */
+const OPENS_AFTER = /^[\s([{“‘]$/;
+const CLOSES_BEFORE = /^[\s.,;:!?)\]}]$/;
+const OPENS_AFTER_IF_NOT_CLOSING = /^[\u2013\u2014/*-]$/;
+
+/**
+ * A run of prose with its straight quotes made curly. `before` and `after` are the source
+ * characters around the run (undefined at the block's ends), which decide a quote at its edge.
+ */
+function curlyQuotes(plain: string, before: string | undefined, after: string | undefined): string {
+  return plain.replace(/["']/g, (quote, at: number) => {
+    const previous = at > 0 ? plain[at - 1] : before;
+    const next = at + 1 < plain.length ? plain[at + 1] : after;
+    const closing = next === undefined || CLOSES_BEFORE.test(next);
+    const afterSpace = previous === undefined || OPENS_AFTER.test(previous);
+    // An apostrophe is far commoner than an opening single quote (**slerp**'s).
+    if (quote === "'") return afterSpace && !closing ? '‘' : '’';
+    return afterSpace || (!closing && OPENS_AFTER_IF_NOT_CLOSING.test(previous)) ? '“' : '”';
+  });
+}
+
 const SAFE_URL = /^(?:https?:\/\/[^\s/?#]+|\.\.?\/)[^\s]*$/i;
 
 interface Frame {
@@ -491,7 +516,7 @@ function inline(lines: readonly Line[], ctx: Context): { html: string; onlyDispl
       let end = i + 1;
       while (end < text.length && !/[\\`$*[\]]/.test(text[end] as string)) end += 1;
       const plain = text.slice(i, end);
-      emit(escapeHtml(plain));
+      emit(escapeHtml(curlyQuotes(plain, text[i - 1], text[end])));
       if (plain.trim() !== '') other = true;
       i = end;
     }

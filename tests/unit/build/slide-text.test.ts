@@ -125,12 +125,32 @@ describe('inline markup', () => {
   });
 
   it('escapes all text, so the only markup is the converter’s', () => {
-    expect(en('<script>alert("x")</script> & `<b>&</b>`')).toBe(
-      '<p>&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt; &amp; <code>&lt;b&gt;&amp;&lt;/b&gt;</code></p>',
+    expect(en('<script>alert(1)</script> & `<b title="&">&</b>`')).toBe(
+      '<p>&lt;script&gt;alert(1)&lt;/script&gt; &amp; <code>&lt;b title=&quot;&amp;&quot;&gt;&amp;&lt;/b&gt;</code></p>',
     );
     const html = en('[<img src=x>](https://a.example/"onmouseover=x)');
     expect(html).not.toContain('<img');
     expect(html).toContain('href="https://a.example/&quot;onmouseover=x"');
+  });
+});
+
+describe('quotes', () => {
+  it('writes straight quotes in prose curly, as the rest of the site does', () => {
+    expect(en(`The lecture's "Play" button ("Animar"), **slerp**'s, the airplanes' wings.`)).toBe(
+      '<p>The lecture’s “Play” button (“Animar”), <strong>slerp</strong>’s, the airplanes’ wings.</p>',
+    );
+    expect(en('the axis "—" and "$a = b$", "**bold**" or **"bold"**, \'quoted\'.')).toMatch(
+      /^<p>the axis “—” and “<span class="katex">.*<\/span>”, “<strong>bold<\/strong>” or <strong>“bold”<\/strong>, ‘quoted’\.<\/p>$/,
+    );
+    expect(en('"Once around,\nstraight ahead" and the\n"north pole"')).toBe(
+      '<p>“Once around,\nstraight ahead” and the\n“north pole”</p>',
+    );
+  });
+
+  it('leaves code and math as they are, and a backslash keeps a quote straight', () => {
+    expect(en(`\`"x" + 'y'\` and $v'$ and \\"this\\"`)).toMatch(
+      /^<p><code>&quot;x&quot; \+ &#39;y&#39;<\/code> and <span class="katex">.*<\/span> and &quot;this&quot;<\/p>$/,
+    );
   });
 });
 
