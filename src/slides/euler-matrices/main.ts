@@ -67,7 +67,7 @@ const COLUMN_LEGEND: Bilingual = {
   en: 'cₖ = cos θₖ and sₖ = sin θₖ; the rightmost factor is the first to act on the vector.',
 };
 const ROW_LEGEND: Bilingual = {
-  pt: 'cₖ = cos θₖ e sₖ = sin θₖ; com vetores linha o fator da esquerda é o primeiro a agir.',
+  pt: 'cₖ = cos θₖ e sₖ = sin θₖ; com vetores-linha o fator da esquerda é o primeiro a agir.',
   en: 'cₖ = cos θₖ and sₖ = sin θₖ; with row vectors the leftmost factor is the first to act.',
 };
 
@@ -154,7 +154,7 @@ mountSlide((context) => {
   );
   const rows = new Toggle(
     {
-      pt: 'Escrever para vetores linha (a forma da aula)',
+      pt: 'Escrever para vetores-linha (a forma da aula)',
       en: 'Write it for row vectors (the lecture’s form)',
     },
     values.rows,
@@ -251,14 +251,14 @@ mountSlide((context) => {
     title.textContent = transposed
       ? t(
           {
-            pt: 'Para vetores linha, v′ = v Rᵀ: {lhs} = {names}',
+            pt: 'Para vetores-linha, v′ = v Rᵀ: {lhs} = {names}',
             en: 'For row vectors, v′ = v Rᵀ: {lhs} = {names}',
           },
           { lhs, names },
         )
       : t(
           {
-            pt: 'Para vetores coluna, v′ = R v: {lhs} = {names}',
+            pt: 'Para vetores-coluna, v′ = R v: {lhs} = {names}',
             en: 'For column vectors, v′ = R v: {lhs} = {names}',
           },
           { lhs, names },
@@ -267,11 +267,11 @@ mountSlide((context) => {
     lectureNote.textContent =
       transposed && seq === 'xyz'
         ? t({
-            pt: 'Esta é a matriz do slide da aula: o produto “Rx · Ry · Rz” com fatores transpostos. Ela é Rᵀ da convenção xyz extrínseca (x primeiro, depois y, depois z, nos eixos do mundo); para vetores coluna a mesma rotação é R = Rz · Ry · Rx.',
+            pt: 'Esta é a matriz do slide da aula: o produto “Rx · Ry · Rz” com fatores transpostos. Ela é Rᵀ da convenção xyz extrínseca (x primeiro, depois y, depois z, nos eixos do mundo); para vetores-coluna a mesma rotação é R = Rz · Ry · Rx.',
             en: 'This is the matrix on the lecture’s slide: the product “Rx · Ry · Rz” with transposed factors. It is Rᵀ of the extrinsic xyz convention (x first, then y, then z, about the world axes); for column vectors the same rotation is R = Rz · Ry · Rx.',
           })
         : t({
-            pt: 'O slide da aula escreve Rx com +s acima da diagonal: é a forma transposta, para vetores linha (erro 3 da lista de erratas).',
+            pt: 'O slide da aula escreve Rx com +s acima da diagonal: é a forma transposta, para vetores-linha (erro 3 da lista de erratas).',
             en: 'The lecture’s slide writes Rx with +s above the diagonal: the transposed form, for row vectors (item 3 of the errata).',
           });
     lectureButton.textContent = t({

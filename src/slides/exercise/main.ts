@@ -82,7 +82,7 @@ const MISTAKE_TEXT: Record<NonNullable<Grade['mistake']>, Bilingual> = {
     en: 'The outputs are the inverse rotation: the product is in the wrong order, q⁻¹ p q instead of q p q⁻¹ (or the cross product has the wrong sign).',
   },
   'scalar-first': {
-    pt: 'As saídas batem com q lido com a parte escalar no primeiro componente. Aqui u_rotation guarda (x, y, z, w): a escalar é u_rotation.w e a parte vetorial u_rotation.xyz.',
+    pt: 'As saídas batem com q lido com a parte escalar na primeira componente. Aqui u_rotation guarda (x, y, z, w): a escalar é u_rotation.w e a parte vetorial u_rotation.xyz.',
     en: 'The outputs match q read with the scalar as the first component. Here u_rotation holds (x, y, z, w): the scalar is u_rotation.w and the vector part u_rotation.xyz.',
   },
   'no-factor-2': {

@@ -312,7 +312,7 @@ mountSlide((context) => {
       'section',
       { className: 'formula-panel' },
       heading({
-        pt: '1. Os dezesseis termos: cada componente de p vezes cada um de q, e o produto das unidades',
+        pt: '1. Os dezesseis termos: cada componente de p vezes cada uma de q, e o produto das unidades',
         en: '1. The sixteen terms: each component of p times each of q, and the product of their units',
       }),
       grid,

@@ -261,11 +261,11 @@ mountSlide((context) => {
     viaSandwich.setLabel(captions[2].textContent);
     title.textContent = transposed
       ? t({
-          pt: 'Forma da aula: a transposta, para vetores linha (v′ = v Rᵀ) ou para girar o referencial',
+          pt: 'Forma da aula: a transposta, para vetores-linha (v′ = v Rᵀ) ou para girar o referencial',
           en: 'The lecture’s form: the transpose, for row vectors (v′ = v Rᵀ) or for turning the frame',
         })
       : t({
-          pt: 'Para vetores coluna, v′ = R v (a convenção deste site)',
+          pt: 'Para vetores-coluna, v′ = R v (a convenção deste site)',
           en: 'For column vectors, v′ = R v (this site’s convention)',
         });
     let gap = 0;
@@ -298,7 +298,7 @@ mountSlide((context) => {
     );
     note.textContent = transposed
       ? t({
-          pt: 'O slide da aula escreve esta matriz, com 2q₁q₂ + 2q₀q₃ na primeira linha: é Rᵀ (erro 3 da lista de erratas). Para girar vetores coluna use R.',
+          pt: 'O slide da aula escreve esta matriz, com 2q₁q₂ + 2q₀q₃ na primeira linha: é Rᵀ (erro 3 da lista de erratas). Para girar vetores-coluna use R.',
           en: 'The lecture’s slide writes this matrix, with 2q₁q₂ + 2q₀q₃ in the first row: it is Rᵀ (item 3 of the errata). To rotate column vectors use R.',
         })
       : t({

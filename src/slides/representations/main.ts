@@ -174,7 +174,7 @@ mountSlide((context) => {
 
   // Quaternion, in either order.
   const quaternionOrder = new Choice<QuatOrder>(
-    { pt: 'Ordem dos componentes', en: 'Component order' },
+    { pt: 'Ordem das componentes', en: 'Component order' },
     [
       {
         value: 'wxyz',

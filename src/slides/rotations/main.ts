@@ -109,7 +109,7 @@ mountSlide((context) => {
       },
     );
     composition.textContent = t({
-      pt: 'Orientação da ferramenta: q = q₁ q₂ q₃, o produto dos quatérnios das três juntas (a da base à esquerda); q0…q3 acima são os componentes de q.',
+      pt: 'Orientação da ferramenta: q = q₁ q₂ q₃, o produto dos quatérnios das três juntas (a da base à esquerda); q0…q3 acima são as componentes de q.',
       en: 'Tool orientation: q = q₁ q₂ q₃, the product of the three joints’ quaternions (the base’s leftmost); q0…q3 above are the components of q.',
     });
     if (speak) context.announce(`${tipText.textContent}. ${readout.summary()}`);
