@@ -26,6 +26,12 @@ export function bilingual(text: { pt: string; en: string }, html = false): strin
   return `<span data-lang="pt">${pt}</span><span data-lang="en" lang="en">${en}</span>`;
 }
 
+/** A summary in both languages, its exponents (`e^{iφ}`, written so in the manifest) raised. */
+function summaryHtml(text: { pt: string; en: string }): string {
+  const raise = (s: string) => escapeHtml(s).replace(/\^\{([^{}]+)\}/g, '<sup>$1</sup>');
+  return bilingual({ pt: raise(text.pt), en: raise(text.en) }, true);
+}
+
 /** The same for block content (the slide's prose). */
 function bilingualBlock(text: { pt: string; en: string }): string {
   return `<div data-lang="pt">${text.pt}</div><div data-lang="en" lang="en">${text.en}</div>`;
@@ -73,12 +79,12 @@ export function tableOfContents(): string {
       .map(
         ({ slide, number }) =>
           `<li value="${number}"><a href="./${slidePath(slide.slug)}">${bilingual(slide.title)}</a>` +
-          `<span class="toc-summary">${bilingual(slide.summary)}</span></li>`,
+          `<span class="toc-summary">${summaryHtml(slide.summary)}</span></li>`,
       );
     const list = rows.length > 0 ? `\n      <ol class="toc-slides">${rows.join('')}</ol>` : '';
     return `<li class="toc-part">
       <h3>${bilingual(part.title)}</h3>
-      <p>${bilingual(part.summary)}</p>${list}
+      <p>${summaryHtml(part.summary)}</p>${list}
     </li>`;
   });
   return `<ol class="toc">\n    ${items.join('\n    ')}\n  </ol>`;

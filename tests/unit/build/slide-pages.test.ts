@@ -24,6 +24,12 @@ describe('the table of contents', () => {
     for (const slide of slides) expect(html).toContain(`href="./${slidePath(slide.slug)}"`);
   });
 
+  it('raises the exponents of summaries (e^{iφ}), so no raw TeX shows', () => {
+    const html = tableOfContents();
+    expect(html).toContain('e<sup>iφ</sup> = cos φ + i sin φ');
+    expect(html).not.toContain('^{');
+  });
+
   it('escapes text, so a title is never markup', () => {
     expect(escapeHtml(`<img src=x onerror="alert('x')">&`)).toBe(
       '&#60;img src=x onerror=&#34;alert(&#39;x&#39;)&#34;&#62;&#38;',
