@@ -67,6 +67,13 @@ test('each typical mistake fails with its diagnosis', async ({ page }) => {
         'hamilton(hamilton(inverse, vec4(v, 0.0)), q)',
       ),
     ],
+    [
+      'no-conjugate',
+      sandwich.replace(
+        'hamilton(hamilton(q, vec4(v, 0.0)), inverse)',
+        'hamilton(hamilton(q, vec4(v, 0.0)), q)',
+      ),
+    ],
     ['scalar-first', solution.replace('q = normalize(q);', 'q = normalize(q.yzwx);')],
     ['no-factor-2', solution.replace('vec3 t = 2.0 * cross', 'vec3 t = cross')],
     ['not-normalized', solution.replace('q = normalize(q);', '')],
@@ -83,6 +90,8 @@ test('each typical mistake fails with its diagnosis', async ({ page }) => {
     await setSource(page, source);
     await expect(mistake(page), name).toHaveAttribute('data-mistake', name);
     await expect(verdict(page), name).toContainText('✗ Fail');
+    if (name === 'no-conjugate')
+      await expect(mistake(page)).toContainText('q p q is not a rotation');
   }
   // The worst case is spelled out.
   await expect(page.locator('.exercise-worst')).toContainText('gl_Position got');

@@ -88,12 +88,27 @@ function crossForm(q: ReadonlyQuat, v: ReadonlyVec3, factor: number): Vec3 {
 
 /** A typical mistake, by what it does to v. */
 export type Mistake =
-  'inverse' | 'scalar-first' | 'no-factor-2' | 'not-normalized' | 'ignores-uniform';
+  | 'inverse'
+  | 'no-conjugate'
+  | 'scalar-first'
+  | 'no-factor-2'
+  | 'not-normalized'
+  | 'ignores-uniform';
 
 /** What each mistake computes (for a unit q unless said otherwise). */
 export const MISTAKES: Readonly<Record<Mistake, (q: Quat4, v: Vec3) => Vec3[]>> = {
   // q⁻¹ p q: the rotation by the conjugate.
   inverse: (q, v) => [expectedRotation([-q[0], -q[1], -q[2], q[3]], v)],
+  // q p q, the conjugate forgotten (or on both sides, q* p q*: the same). With q = (u, w) and
+  // p = (v, 0), q p = (w v + u × v, −u·v), and times q again the vector part is
+  // (w² + |u|²) v − 2 (u·v) u, using (u × v) × u = |u|² v − (u·v) u; the scalar is −2w (u·v).
+  // For q unit, u = sin(θ/2) n: v − (1 − cos θ)(n·v) n, v's part along n times cos θ and the rest
+  // kept — a scaling along the axis (a reflection past 90°), not a rotation.
+  'no-conjugate': (q, v) => {
+    const length2 = q[0] ** 2 + q[1] ** 2 + q[2] ** 2 + q[3] ** 2;
+    const along = 2 * (q[0] * v[0] + q[1] * v[1] + q[2] * v[2]);
+    return [[0, 1, 2].map((i) => length2 * (v[i] as number) - along * (q[i] as number)) as Vec3];
+  },
   // q.x read as the scalar and q.yzw as the vector part.
   'scalar-first': (q, v) => [
     expectedRotation([q[1], q[2], q[3], q[0]], v),
@@ -197,7 +212,13 @@ export function diagnose(
   // Right for unit q: only the scaled cases fail, so q was used without normalizing.
   if (unitRight) return { ...result, pass: false, mistake: 'not-normalized' };
   // A mistake shows on the unit cases (the scaled ones may be wrong besides).
-  for (const mistake of ['ignores-uniform', 'inverse', 'scalar-first', 'no-factor-2'] as const) {
+  for (const mistake of [
+    'ignores-uniform',
+    'inverse',
+    'no-conjugate',
+    'scalar-first',
+    'no-factor-2',
+  ] as const) {
     if (fits(cases, outputs, MISTAKES[mistake], unit)) return { ...result, pass: false, mistake };
   }
   return { ...result, pass: false, mistake: 'unknown' };

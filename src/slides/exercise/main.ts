@@ -81,6 +81,10 @@ const MISTAKE_TEXT: Record<NonNullable<Grade['mistake']>, Bilingual> = {
     pt: 'As saídas são a rotação inversa: o produto foi feito na ordem trocada, q⁻¹ p q em vez de q p q⁻¹ (ou o sinal do produto vetorial está trocado).',
     en: 'The outputs are the inverse rotation: the product is in the wrong order, q⁻¹ p q instead of q p q⁻¹ (or the cross product has the wrong sign).',
   },
+  'no-conjugate': {
+    pt: 'As saídas batem com q p q: falta o conjugado à direita (q p q*, ou q⁻¹ se |q| ≠ 1). E q p q não é uma rotação: para q = (cos(θ/2), sin(θ/2) n) unitário, sua parte vetorial é v − (1 − cos θ)(n·v) n, ou seja, a parte de v ao longo do eixo n é multiplicada por cos θ e o resto fica como está. O modelo se achata ao longo do eixo, vira um plano a 90° e, passando de 90°, é espelhado (a 180°, a reflexão no plano perpendicular a n); nada gira. A parte escalar, −sin θ (n·v), nem é zero.',
+    en: 'The outputs match q p q: the conjugate on the right is missing (q p q*, or q⁻¹ when |q| ≠ 1). And q p q is not a rotation: for a unit q = (cos(θ/2), sin(θ/2) n) its vector part is v − (1 − cos θ)(n·v) n, that is, the part of v along the axis n is multiplied by cos θ and the rest stays as it is. The model is squashed along the axis, flattened onto a plane at 90° and, past 90°, mirrored (at 180°, the reflection in the plane perpendicular to n); nothing turns. The scalar part, −sin θ (n·v), is not even zero.',
+  },
   'scalar-first': {
     pt: 'As saídas batem com q lido com a parte escalar no primeiro componente. Aqui u_rotation guarda (x, y, z, w): a escalar é u_rotation.w e a parte vetorial u_rotation.xyz.',
     en: 'The outputs match q read with the scalar as the first component. Here u_rotation holds (x, y, z, w): the scalar is u_rotation.w and the vector part u_rotation.xyz.',

@@ -10,6 +10,7 @@ import {
   type Quat4,
   type Vec3,
 } from '../../../../src/slides/exercise/diagnosis';
+import { hamilton, quatFromAxisAngle } from '../../../../src/math/quat';
 
 const cases = gradeCases();
 /** What a shader computing `f` would capture, rounded to float32 as the GPU gives it. */
@@ -58,6 +59,43 @@ describe('the diagnosis', () => {
       expect(grade.pass, mistake).toBe(false);
       expect(grade.mistake, mistake).toBe(mistake);
     }
+  });
+
+  it('names q p q, the conjugate forgotten, computed with two Hamilton products', () => {
+    const qpq = (q: Quat4, v: Vec3): Vec3 => {
+      const p = new Float64Array([v[0], v[1], v[2], 0]);
+      const out = hamilton(new Float64Array(4), hamilton(new Float64Array(4), q, p), q);
+      return [out[0] as number, out[1] as number, out[2] as number];
+    };
+    const grade = diagnose(cases, run(qpq));
+    expect(grade).toMatchObject({ pass: false, mistake: 'no-conjugate' });
+    // Its model is those products exactly, unit q or not.
+    for (const c of cases)
+      first('no-conjugate')(c.q, c.v).forEach((x, i) =>
+        expect(x).toBeCloseTo(qpq(c.q, c.v)[i] as number, 12),
+      );
+  });
+
+  it('says right what q p q does for a unit q: v along the axis times cos θ, the rest kept', () => {
+    const n: Vec3 = [2 / 3, -1 / 3, 2 / 3];
+    const theta = 2.2; // past 90°: the part along n flips sign (a reflection) and shrinks
+    const q = Array.from(quatFromAxisAngle(new Float64Array(4), n, theta)) as Quat4;
+    const v: Vec3 = [0.3, 1.1, -0.7];
+    const along = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
+    const got = first('no-conjugate')(q, v);
+    got.forEach((x, i) =>
+      expect(x).toBeCloseTo(
+        (v[i] as number) - (1 - Math.cos(theta)) * along * (n[i] as number),
+        12,
+      ),
+    );
+    const gotAlong = n[0] * got[0] + n[1] * got[1] + n[2] * got[2];
+    expect(gotAlong).toBeCloseTo(Math.cos(theta) * along, 12);
+    // At 180° it is the mirror in the plane perpendicular to n.
+    const half = Array.from(quatFromAxisAngle(new Float64Array(4), n, Math.PI)) as Quat4;
+    first('no-conjugate')(half, v).forEach((x, i) =>
+      expect(x).toBeCloseTo((v[i] as number) - 2 * along * (n[i] as number), 12),
+    );
   });
 
   it('names a shader right for unit q only as not normalizing, in both forms', () => {
