@@ -111,11 +111,11 @@ test('a syntax error shows at its line and keeps the last good shader; markup in
   );
   const status = page.locator('.exercise-status');
   await expect(status).toContainText('Compile error');
-  await expect(status.locator('li').first()).toContainText(/^Line \d+: /);
+  // At the line missing its ';', in the page's words, the driver's (one line later) beside them.
+  await expect(status.locator('li').first()).toHaveText(
+    `Line ${at}: Is a ‘;’ missing at the end of this line? The compiler only stumbled after it, on ‘return’ at the start of line ${at + 1}. (the driver said: ERROR: 0:${at + 1}: 'return' : syntax error)`,
+  );
   await expect(page.locator('.exercise-editor .cm-lintRange-error').first()).toBeVisible();
-  expect(
-    Number((await status.locator('li').first().innerText()).match(/Line (\d+)/)?.[1]),
-  ).toBeGreaterThanOrEqual(at);
   // The last good shader still draws.
   await expect(page.locator('.exercise-view-state')).toBeHidden();
   await expect

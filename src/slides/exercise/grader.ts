@@ -11,6 +11,7 @@ import shade300 from '../../../shaders/shade.frag?raw';
 import { ATTRIBUTES, contextGeneration, type GpuMesh } from '../../gl/buffers';
 import { createProgram, ShaderError, uniformLocations } from '../../gl/program';
 import type { Bilingual } from '../../ui/bilingual';
+import { explainCompilerMessage } from './compiler-messages';
 import type { GradeCase } from './diagnosis';
 import type { GlslVersion } from './glsl-check';
 
@@ -19,6 +20,8 @@ export interface EditorProblem {
   /** 1-based line. */
   readonly line: number;
   readonly text: string | Bilingual;
+  /** The driver's message as it came, kept beside the page's words for it. */
+  readonly driver?: string;
 }
 
 export interface StudentProgram {
@@ -31,15 +34,31 @@ export type BuildResult =
   | { readonly ok: true; readonly shader: StudentProgram }
   | { readonly ok: false; readonly problems: readonly EditorProblem[] };
 
-/** The driver's log as problems at their lines ("ERROR: 0:12: …"), the rest at line 1. */
-export function logProblems(error: ShaderError, lineCount: number): EditorProblem[] {
+/**
+ * The driver's log as problems at their lines ("ERROR: 0:12: …"), the rest at line 1. The vertex
+ * shader's common messages are in the page's words, at the line the mistake most likely is
+ * (compiler-messages.ts), with the driver's message beside them.
+ */
+export function logProblems(error: ShaderError, source: string): EditorProblem[] {
+  const lineCount = source.split('\n').length;
   const problems: EditorProblem[] = [];
   for (const entry of error.log.split('\n').map((l) => l.trim())) {
     if (entry === '' || entry === '\0') continue;
     const match = /^(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$/i.exec(entry);
-    const line = match ? Number(match[1]) : 1;
-    const text = error.stage === 'fragment' ? `(fragment shader) ${entry}` : (match?.[2] ?? entry);
-    problems.push({ line: line >= 1 && line <= lineCount ? line : 1, text });
+    const reported = match ? Number(match[1]) : 1;
+    const line = reported >= 1 && reported <= lineCount ? reported : 1;
+    if (error.stage === 'fragment') {
+      problems.push({ line, text: `(fragment shader) ${entry}` });
+      continue;
+    }
+    const message = match?.[2] ?? entry;
+    const explained =
+      error.stage === 'vertex' ? explainCompilerMessage(message, line, source) : null;
+    problems.push(
+      explained
+        ? { line: explained.line, text: explained.text, driver: entry }
+        : { line, text: message },
+    );
   }
   if (problems.length === 0)
     problems.push({
@@ -71,8 +90,7 @@ export function buildStudentProgram(
     });
     return { ok: true, shader: { program, version, uniforms: uniformLocations(gl, program) } };
   } catch (error) {
-    if (error instanceof ShaderError)
-      return { ok: false, problems: logProblems(error, source.split('\n').length) };
+    if (error instanceof ShaderError) return { ok: false, problems: logProblems(error, source) };
     return { ok: false, problems: [{ line: 1, text: String((error as Error).message) }] };
   }
 }

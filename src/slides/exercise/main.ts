@@ -589,15 +589,35 @@ function createExerciseDemo(context: DemoContext) {
   }
 
   function renderWork(): void {
-    editor?.setProblems(problems.map((p) => ({ line: p.line, message: say(p.text) })));
-    const lines = problems.map(
-      (p) => `${t({ pt: 'Linha', en: 'Line' })} ${p.line}: ${say(p.text)}`,
+    // The page's words first, the driver's message (English) beside them.
+    const driverSaid = t({ pt: 'o driver disse', en: 'the driver said' });
+    editor?.setProblems(
+      problems.map((p) => ({
+        line: p.line,
+        message: say(p.text) + (p.driver ? ` (${driverSaid}: ${p.driver})` : ''),
+      })),
+    );
+    const items = problems.map((p) =>
+      h(
+        'li',
+        {},
+        `${t({ pt: 'Linha', en: 'Line' })} ${p.line}: ${say(p.text)}`,
+        ...(p.driver
+          ? [
+              h(
+                'span',
+                { className: 'exercise-driver' },
+                ` (${driverSaid}: `,
+                h('span', { lang: 'en' }, p.driver),
+                ')',
+              ),
+            ]
+          : []),
+      ),
     );
     status.replaceChildren(
       h('strong', {}, t(statusText)),
-      ...(lines.length > 0
-        ? [h('ul', { className: 'exercise-problems' }, ...lines.map((l) => h('li', {}, l)))]
-        : []),
+      ...(items.length > 0 ? [h('ul', { className: 'exercise-problems' }, ...items)] : []),
     );
     status.classList.toggle('bad', problems.length > 0);
     renderStudentState();
