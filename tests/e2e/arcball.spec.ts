@@ -496,6 +496,59 @@ test.describe('playground', () => {
     expect(problems).toEqual([]);
   });
 
+  test('a refused dropped file is said over the figure, in view, until closed or a good file comes', async ({
+    page,
+  }) => {
+    const problems = await open(page, `${PLAYGROUND}?lang=en`);
+    const drop = (name: string, text: string) =>
+      page.locator('.stage-canvas').evaluate(
+        (canvas, { name, text }) => {
+          const data = new DataTransfer();
+          data.items.add(new File([text], name, { type: 'text/plain' }));
+          for (const type of ['dragenter', 'dragover', 'drop'])
+            canvas.dispatchEvent(
+              new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }),
+            );
+        },
+        { name, text },
+      );
+    const refusal = page.locator('.figure-refusal');
+    const inView = async () => {
+      const box = await refusal.boundingBox();
+      const viewport = page.viewportSize();
+      expect(box).not.toBeNull();
+      expect(viewport).toEqual({ width: 1280, height: 800 });
+      if (!box || !viewport) return;
+      expect(box.x).toBeGreaterThanOrEqual(0);
+      expect(box.y).toBeGreaterThanOrEqual(0);
+      expect(box.x + box.width).toBeLessThanOrEqual(viewport.width);
+      expect(box.y + box.height).toBeLessThanOrEqual(viewport.height);
+    };
+    await expect(refusal).toBeHidden();
+    await drop('notes.obj', 'hello world\n');
+    await expect(refusal).toBeVisible();
+    await expect(refusal).toContainText(
+      '“notes.obj” refused. Line 1: “hello world” is not an OBJ statement',
+    );
+    await inView();
+    expect(await accessibilityViolations(page)).toEqual([]);
+    // In the page's language, whichever it is switched to.
+    await page.getByRole('button', { name: 'PT', exact: true }).click();
+    await expect(refusal).toContainText(
+      '“notes.obj” recusado. Linha 1: “hello world” não é uma instrução OBJ',
+    );
+    await inView();
+    // Closed, it stays closed; the next refusal shows again, a good file takes it away.
+    await refusal.getByRole('button', { name: 'Fechar' }).click();
+    await expect(refusal).toBeHidden();
+    await drop('empty.obj', '# nothing\n');
+    await expect(refusal).toContainText('“empty.obj” recusado');
+    await drop('square.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n');
+    await expect(page.locator('.obj-status')).toContainText('“square.obj”: 2 triângulos');
+    await expect(refusal).toBeHidden();
+    expect(problems).toEqual([]);
+  });
+
   test('is linked from the title page and from the slide', async ({ page }) => {
     const problems = watchConsole(page);
     await page.goto('./');
