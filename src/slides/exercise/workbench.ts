@@ -8,3 +8,4 @@ export { StudentView } from './student-view';
 export { checkSource } from './glsl-check';
 export { diagnose, expectedRotation, gradeCases, positionError, TOLERANCE } from './diagnosis';
 export { decodeSource, encodeSource } from './share';
+export { MISTAKE_TEXT } from './mistake-text';
