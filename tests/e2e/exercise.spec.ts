@@ -67,6 +67,13 @@ test('each typical mistake fails with its diagnosis', async ({ page }) => {
         'hamilton(hamilton(inverse, vec4(v, 0.0)), q)',
       ),
     ],
+    [
+      'no-conjugate',
+      sandwich.replace(
+        'hamilton(hamilton(q, vec4(v, 0.0)), inverse)',
+        'hamilton(hamilton(q, vec4(v, 0.0)), q)',
+      ),
+    ],
     ['scalar-first', solution.replace('q = normalize(q);', 'q = normalize(q.yzwx);')],
     ['no-factor-2', solution.replace('vec3 t = 2.0 * cross', 'vec3 t = cross')],
     ['not-normalized', solution.replace('q = normalize(q);', '')],
@@ -83,6 +90,8 @@ test('each typical mistake fails with its diagnosis', async ({ page }) => {
     await setSource(page, source);
     await expect(mistake(page), name).toHaveAttribute('data-mistake', name);
     await expect(verdict(page), name).toContainText('✗ Fail');
+    if (name === 'no-conjugate')
+      await expect(mistake(page)).toContainText('q p q is not a rotation');
   }
   // The worst case is spelled out.
   await expect(page.locator('.exercise-worst')).toContainText('gl_Position got');
@@ -102,11 +111,11 @@ test('a syntax error shows at its line and keeps the last good shader; markup in
   );
   const status = page.locator('.exercise-status');
   await expect(status).toContainText('Compile error');
-  await expect(status.locator('li').first()).toContainText(/^Line \d+: /);
+  // At the line missing its ';', in the page's words, the driver's (one line later) beside them.
+  await expect(status.locator('li').first()).toHaveText(
+    `Line ${at}: Is a ‘;’ missing at the end of this line? The compiler only stumbled after it, on ‘return’ at the start of line ${at + 1}. (the driver said: ERROR: 0:${at + 1}: 'return' : syntax error)`,
+  );
   await expect(page.locator('.exercise-editor .cm-lintRange-error').first()).toBeVisible();
-  expect(
-    Number((await status.locator('li').first().innerText()).match(/Line (\d+)/)?.[1]),
-  ).toBeGreaterThanOrEqual(at);
   // The last good shader still draws.
   await expect(page.locator('.exercise-view-state')).toBeHidden();
   await expect

@@ -76,37 +76,6 @@ const STATE = defineState({
 const CAMERA = { azimuth: deg(35), elevation: deg(22), distance: 7.5, target: [0, 0, 0] as const };
 const SCALE = { airplane: 1.1, cube: 1.25 };
 
-const MISTAKE_TEXT: Record<NonNullable<Grade['mistake']>, Bilingual> = {
-  inverse: {
-    pt: 'As saídas são a rotação inversa: o produto foi feito na ordem trocada, q⁻¹ p q em vez de q p q⁻¹ (ou o sinal do produto vetorial está trocado).',
-    en: 'The outputs are the inverse rotation: the product is in the wrong order, q⁻¹ p q instead of q p q⁻¹ (or the cross product has the wrong sign).',
-  },
-  'scalar-first': {
-    pt: 'As saídas batem com q lido com a parte escalar na primeira componente. Aqui u_rotation guarda (x, y, z, w): a escalar é u_rotation.w e a parte vetorial u_rotation.xyz.',
-    en: 'The outputs match q read with the scalar as the first component. Here u_rotation holds (x, y, z, w): the scalar is u_rotation.w and the vector part u_rotation.xyz.',
-  },
-  'no-factor-2': {
-    pt: 'As saídas batem com t = u × v sem o fator 2. A forma certa é t = 2 (u × v), v′ = v + w t + u × t.',
-    en: 'The outputs match t = u × v without the factor 2. The right form is t = 2 (u × v), v′ = v + w t + u × t.',
-  },
-  'not-normalized': {
-    pt: 'Certo para q unitário, errado para |q| ≠ 1: normalize q antes (q = normalize(q)) ou use a inversa de verdade, q⁻¹ = q* / |q|².',
-    en: 'Right for a unit q, wrong for |q| ≠ 1: normalize q first (q = normalize(q)) or use the true inverse, q⁻¹ = q* / |q|².',
-  },
-  'ignores-uniform': {
-    pt: 'As saídas são os próprios vértices, sem girar: o shader não usa u_rotation.',
-    en: 'The outputs are the vertices themselves, unrotated: the shader does not use u_rotation.',
-  },
-  'not-finite': {
-    pt: 'Algumas saídas não são números finitos (NaN ou infinito): há uma divisão por zero ou uma raiz de negativo?',
-    en: 'Some outputs are not finite numbers (NaN or infinity): is there a division by zero or the root of a negative?',
-  },
-  unknown: {
-    pt: 'As saídas não batem com a rotação nem com nenhum dos erros típicos que o avaliador conhece. Compare o pior caso abaixo com a conta feita à mão.',
-    en: 'The outputs match neither the rotation nor any typical mistake the grader knows. Compare the worst case below with the calculation done by hand.',
-  },
-};
-
 /** The driver's words as they came; the page's own in the reader's language. */
 function say(text: string | Bilingual): string {
   return typeof text === 'string' ? text : t(text);
@@ -585,15 +554,35 @@ function createExerciseDemo(context: DemoContext) {
   }
 
   function renderWork(): void {
-    editor?.setProblems(problems.map((p) => ({ line: p.line, message: say(p.text) })));
-    const lines = problems.map(
-      (p) => `${t({ pt: 'Linha', en: 'Line' })} ${p.line}: ${say(p.text)}`,
+    // The page's words first, the driver's message (English) beside them.
+    const driverSaid = t({ pt: 'o driver disse', en: 'the driver said' });
+    editor?.setProblems(
+      problems.map((p) => ({
+        line: p.line,
+        message: say(p.text) + (p.driver ? ` (${driverSaid}: ${p.driver})` : ''),
+      })),
+    );
+    const items = problems.map((p) =>
+      h(
+        'li',
+        {},
+        `${t({ pt: 'Linha', en: 'Line' })} ${p.line}: ${say(p.text)}`,
+        ...(p.driver
+          ? [
+              h(
+                'span',
+                { className: 'exercise-driver' },
+                ` (${driverSaid}: `,
+                h('span', { lang: 'en' }, p.driver),
+                ')',
+              ),
+            ]
+          : []),
+      ),
     );
     status.replaceChildren(
       h('strong', {}, t(statusText)),
-      ...(lines.length > 0
-        ? [h('ul', { className: 'exercise-problems' }, ...lines.map((l) => h('li', {}, l)))]
-        : []),
+      ...(items.length > 0 ? [h('ul', { className: 'exercise-problems' }, ...items)] : []),
     );
     status.classList.toggle('bad', problems.length > 0);
     renderStudentState();
@@ -666,7 +655,7 @@ function createExerciseDemo(context: DemoContext) {
         h(
           'p',
           { className: 'exercise-mistake', 'data-mistake': g.mistake },
-          t(MISTAKE_TEXT[g.mistake]),
+          kit ? t(kit.MISTAKE_TEXT[g.mistake]) : '',
         ),
       );
     const w = g.worst;
