@@ -221,6 +221,11 @@ test.describe('at the lock α and γ do the same thing', () => {
     expect(awayAlpha.quaternion).not.toEqual(awayGamma.quaternion);
     await expect(page.locator('.compare-line')).not.toContainText('a 0,0° uma');
     await expect(page.locator('.lock-check')).toContainText('diferentes');
+
+    // At β = −90° only α − γ counts: the comparison turns γ the other way, and the poses meet.
+    await typeAngle(page, 2, '-90');
+    await expect(page.locator('.compare-line')).toContainText('γ em −20,0°');
+    await expect(page.locator('.compare-line')).toContainText('a 0,0° uma da outra');
   });
 
   test('the Z-X-Z case: R = Rz(α + γ) at β = 0, shown beside the live matrix', async ({ page }) => {

@@ -3,14 +3,14 @@
  * the model about the same line and one degree of freedom is lost (for as long as the middle angle
  * stays there). The rig with its distance-to-lock meter, the slide's two cases as presets (Z-X-Z at
  * β = 0, X-Y-Z at β = π/2) with their matrices live beside the symbolic forms, and a check that at
- * the lock turning α or γ by the same amount ends in the same orientation.
+ * the lock turning α or γ by the same amount (γ the other way where α − γ counts, compare.ts) ends
+ * in the same orientation.
  */
 import 'katex/dist/katex.min.css';
 import type { mat3 } from 'gl-matrix';
 import { lockSign } from '../../math/gimbal';
 import { mat3FromQuat } from '../../math/quat';
-import { quatFromEuler, wrapAngle } from '../../math/euler';
-import { rotationAngleBetween } from '../../math/sphere';
+import { wrapAngle } from '../../math/euler';
 import type { AxisOrder } from '../../math/gimbal';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';
@@ -22,6 +22,7 @@ import { mountSlide } from '../../ui/shell';
 import { t, type Bilingual } from '../../ui/strings';
 import { choice, defineState } from '../../ui/url-state';
 import { MatrixReadout } from '../../ui/widgets/readouts';
+import { compareNudges } from './compare';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 
@@ -76,7 +77,7 @@ const STATE = defineState({
   preset: choice(['zxz', 'xyz', 'none'] as const, 'xyz'),
 });
 
-/** How far apart the comparison turns α and γ. */
+/** How far the comparison line turns α, and γ (the other way where α − γ counts). */
 const NUDGE = deg(20);
 
 mountSlide((context) => {
@@ -91,8 +92,7 @@ mountSlide((context) => {
   const compareLine = h('p', { className: 'readout-line compare-line' });
   const formulaLabel = h('p', { className: 'matrix-label' });
   const formulaBox = h('div', { className: 'matrix-box' }, formulaLabel, formula.element);
-  const nudgedA = new Float64Array(4);
-  const nudgedG = new Float64Array(4);
+  const comparison = { gammaNudge: 0, apart: 0 };
 
   /** The preset in force: the one chosen, as long as its sequence is the one mounted. */
   const preset = (): PresetId | null =>
@@ -119,17 +119,15 @@ mountSlide((context) => {
     mat3FromQuat(m, demo.orientation);
     live.set(m);
     const angles = demo.angles();
-    // Turning α or γ by the same amount (γ the other way when only α − γ counts).
-    quatFromEuler(nudgedA, [angles[0] + NUDGE, angles[1], angles[2]], values.seq);
-    quatFromEuler(nudgedG, [angles[0], angles[1], angles[2] + NUDGE], values.seq);
-    const apart = rotationAngleBetween(nudgedA, nudgedG);
+    const { gammaNudge, apart } = compareNudges(comparison, angles, values.seq, NUDGE);
     compareLine.textContent = t(
       {
-        pt: 'Girar α em +{nudge} ou γ em +{nudge}: as duas orientações ficam a {apart} uma da outra{same}.',
-        en: 'Turning α by +{nudge} or γ by +{nudge}: the two orientations end {apart} apart{same}.',
+        pt: 'Girar α em +{nudge} ou γ em {gammaNudge}: as duas orientações ficam a {apart} uma da outra{same}.',
+        en: 'Turning α by +{nudge} or γ by {gammaNudge}: the two orientations end {apart} apart{same}.',
       },
       {
         nudge: formatAngle(NUDGE),
+        gammaNudge: (gammaNudge < 0 ? '−' : '+') + formatAngle(Math.abs(gammaNudge)),
         apart: formatAngle(apart),
         same: apart < 1e-6 ? t({ pt: ' (a mesma orientação)', en: ' (the same orientation)' }) : '',
       },
