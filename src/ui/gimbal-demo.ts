@@ -109,6 +109,7 @@ export class GimbalDemo {
   private readonly sequence: Choice<AxisOrder>;
   private readonly sliders: AngleSlider[];
   private readonly badges: HTMLElement[];
+  private readonly tags: HTMLElement[] = [];
   private readonly traces: Toggle;
   private readonly quaternion = new QuaternionReadout();
   private readonly meter: HTMLMeterElement;
@@ -184,12 +185,9 @@ export class GimbalDemo {
           this.changed();
         },
       });
-      // The ring's colour and number beside its name (colour is never the only cue).
-      const tag = h(
-        'span',
-        { className: `ring-tag ring-${k + 1}`, 'aria-hidden': 'true' },
-        `${k + 1}`,
-      );
+      // The ring's colour (its axis's) and number beside its name (colour is never the only cue).
+      const tag = h('span', { className: 'ring-tag', 'aria-hidden': 'true' }, `${k + 1}`);
+      this.tags.push(tag);
       const badge = h('span', { className: 'lock-badge', hidden: true });
       slider.element.querySelector('label')?.prepend(tag);
       slider.element.querySelector('label')?.append(badge);
@@ -310,8 +308,11 @@ export class GimbalDemo {
   private render(): void {
     const order = this.values.seq;
     const angles = this.angles();
-    // Re-render the sliders' labels (they follow the sequence).
+    // Re-render the sliders' labels and colours (they follow the sequence).
     this.sliders.forEach((slider, k) => slider.set(angles[k] as number));
+    this.tags.forEach((tag, k) => {
+      tag.className = `ring-tag axis-${(order[k] as string).toLowerCase()}`;
+    });
     gimbalFrames(this.frames, angles, order);
     this.orientation.set(this.frames[2]);
     this.quaternion.set(this.orientation);
@@ -380,8 +381,8 @@ export class GimbalDemo {
     this.tracesNote.textContent = this.values.traces
       ? t(
           {
-            pt: 'Caminhos {point}: girando só α (vermelho, contínuo) e só γ (azul, tracejado). No travamento os dois coincidem.',
-            en: 'Paths {point}: turning α alone (red, solid) and γ alone (blue, dashed). At the lock they coincide.',
+            pt: 'Caminhos {point}: girando só α (escuro, contínuo) e só γ (magenta, tracejado). No travamento os dois coincidem.',
+            en: 'Paths {point}: turning α alone (dark, solid) and γ alone (magenta, dashed). At the lock they coincide.',
           },
           { point: t(traced) },
         )

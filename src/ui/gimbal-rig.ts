@@ -1,20 +1,23 @@
 /**
- * The gimbal rig of the slides on Euler angles and gimbal lock: three nested rings, coloured red,
- * green and blue from the outside in (the lecture's RGB = yaw, pitch, roll), carrying the airplane.
- * The outer ring turns about the world's first axis of the sequence, the middle ring about the outer
- * ring's second axis, the inner ring about the middle ring's third (src/math/gimbal.ts).
+ * The gimbal rig of the slides on Euler angles and gimbal lock: three nested rings carrying the
+ * airplane, each coloured by the axis it turns about, as every axis on the site: X red, Y green,
+ * Z blue (the lecture's figure colours them by place instead, RGB = yaw, pitch, roll, so its red
+ * ring turns about z; the slide's text says so). The outer ring turns about the world's first axis
+ * of the sequence, the middle ring about the outer ring's second axis, the inner ring about the
+ * middle ring's third (src/math/gimbal.ts).
  *
  * Each ring can be dragged with the pointer (mouse, pen or finger): the ring under the pointer is
  * picked by a ray against the rings (ring-drag.ts) and turned by the angle swept about its axis;
  * anywhere else the drag orbits the camera. At the lock, the two rings whose axes line up are drawn
  * with an amber outline, and the paths the model's tip would trace as α alone or γ alone changed
- * (red solid, blue dashed) fall on the same circle.
+ * (dark solid, magenta dashed: colours no axis uses) fall on the same circle.
  *
  * The rig draws and reports; the slide owns the angles' controls and the URL.
  */
 import type { mat4, quat, vec3 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../gl/buffers';
 import {
+  AXIS_COLORS,
   createAirplane,
   createGimbalRing,
   createGimbalStand,
@@ -50,14 +53,13 @@ export type Angles = readonly [number, number, number];
 export const RING_RADII = [2.05, 1.75, 1.45] as const;
 const TUBE = 0.055;
 const STAND_REACH = 2.32;
-export const RING_COLORS: readonly [Color, Color, Color] = [
-  [0.84, 0.2, 0.2],
-  [0.18, 0.62, 0.3],
-  [0.2, 0.42, 0.88],
-];
+/** The paths of the traced point, α alone and γ alone: colours no axis uses. */
+export const PATH_COLORS: { readonly alpha: Color; readonly gamma: Color } = {
+  alpha: [0.2, 0.22, 0.28],
+  gamma: [0.8, 0.2, 0.62],
+};
 const HALO: Color = [1, 0.74, 0.1];
 const STAND: Color = [0.48, 0.5, 0.54];
-const WORLD_AXIS: Color = [0.62, 0.62, 0.6];
 const WORLD_AXIS_LENGTH = 2.2;
 /** The greek letter of each ring's angle. */
 export const RING_ANGLES = ['α', 'β', 'γ'] as const;
@@ -77,6 +79,17 @@ export const MOTION_NAMES: Readonly<Record<'X' | 'Y' | 'Z', Bilingual>> = {
   Y: { pt: 'arfagem', en: 'pitch' },
   Z: { pt: 'guinada', en: 'yaw' },
 };
+
+/** Ring `ring`'s colour: that of the axis it turns about (X red, Y green, Z blue). */
+export function ringColor(order: AxisOrder, ring: RingIndex): Color {
+  return AXIS_COLORS[sequenceAxes(order)[ring]];
+}
+
+/** A world axis's line: its colour, faded toward white so the rings stand out in front of it. */
+function worldAxisColor(axis: 0 | 1 | 2): Color {
+  const [r, g, b] = AXIS_COLORS[axis];
+  return [0.5 + 0.5 * r, 0.5 + 0.5 * g, 0.5 + 0.5 * b];
+}
 
 /** The point of the airplane whose path is traced (its nose, or its left wing tip), named. */
 export function tracedPoint(order: AxisOrder): { point: Vec3; name: Bilingual } {
@@ -178,6 +191,8 @@ export class GimbalRig {
         marker: GpuMesh;
       }
     | undefined;
+  /** The sequence the ring meshes were coloured for (a new sequence may recolour them). */
+  private builtRingsFor: AxisOrder | null = null;
   private traceMeshes: { alpha: GpuMesh | null; gamma: GpuMesh | null } = {
     alpha: null,
     gamma: null,
@@ -324,24 +339,15 @@ export class GimbalRig {
     this.traceMeshes = { alpha: null, gamma: null };
     this.builtRadii = { alpha: -1, gamma: -1 };
     const worldAxes = new MeshBuilder('lines');
-    for (let i = 0; i < 3; i++) {
+    for (const i of [0, 1, 2] as const) {
       const end = [0, 0, 0].map((_, k) => (k === i ? WORLD_AXIS_LENGTH : 0)) as unknown as Vec3;
-      worldAxes.segment([-end[0], -end[1], -end[2]], end, WORLD_AXIS);
+      worldAxes.segment([-end[0], -end[1], -end[2]], end, worldAxisColor(i));
     }
     // Each ring's axis as a thin line in its colour, past the ring on both sides.
     const axisLines = new MeshBuilder('lines');
+    this.builtRingsFor = null;
     this.gpu = {
-      rings: [0, 1, 2].map((k) =>
-        createGpuMesh(
-          gl,
-          createGimbalRing(
-            RING_RADII[k as RingIndex],
-            TUBE,
-            RING_COLORS[k as RingIndex],
-            k === 0 ? RING_RADII[0] + TUBE : RING_RADII[(k - 1) as RingIndex],
-          ),
-        ),
-      ),
+      rings: [],
       halos: [0, 1, 2].map((k) =>
         createGpuMesh(gl, createTorus(RING_RADII[k as RingIndex], TUBE * 2.1, HALO, 32, 6)),
       ),
@@ -367,12 +373,30 @@ export class GimbalRig {
     this.gpu = undefined;
   }
 
+  /** Builds the rings again in their axes' colours when the sequence has changed. */
+  private rebuildRings(gl: WebGL2RenderingContext, gpu: { rings: GpuMesh[] }): void {
+    if (this.builtRingsFor === this.order) return;
+    for (const mesh of gpu.rings) mesh.dispose();
+    gpu.rings = ([0, 1, 2] as const).map((k) =>
+      createGpuMesh(
+        gl,
+        createGimbalRing(
+          RING_RADII[k],
+          TUBE,
+          ringColor(this.order, k),
+          k === 0 ? RING_RADII[0] + TUBE : RING_RADII[(k - 1) as RingIndex],
+        ),
+      ),
+    );
+    this.builtRingsFor = this.order;
+  }
+
   /** Builds the two paths' meshes again where their radius changed (the rest is a transform). */
   private rebuildTraces(gl: WebGL2RenderingContext): void {
     const style = {
-      alpha: { width: 0.022, color: RING_COLORS[0], dashed: false },
-      // A little thicker, so at the lock its dashes show on top of the solid red path.
-      gamma: { width: 0.032, color: RING_COLORS[2], dashed: true },
+      alpha: { width: 0.022, color: PATH_COLORS.alpha, dashed: false },
+      // A little thicker, so at the lock its dashes show on top of the solid path.
+      gamma: { width: 0.032, color: PATH_COLORS.gamma, dashed: true },
     };
     for (const name of ['alpha', 'gamma'] as const) {
       const radius = this.traceCircles[name].radius;
@@ -394,6 +418,7 @@ export class GimbalRig {
     const renderer = this.renderer;
     const gpu = this.gpu;
     if (!renderer || !gpu) return;
+    this.rebuildRings(gl, gpu);
     this.rebuildTraces(gl);
     const active = this.drag?.ring ?? this.hovered;
 
@@ -533,9 +558,10 @@ export class GimbalRig {
 
   private renderLabels(): void {
     if (!this.stage) return;
-    const labels: StageLabel[] = (['X', 'Y', 'Z'] as const).map((letter, i) => ({
+    // The world's axes in lower case, as the site writes them (upper case is the rings' own).
+    const labels: StageLabel[] = (['x', 'y', 'z'] as const).map((letter, i) => ({
       text: letter,
-      className: 'world-axis',
+      className: `world-axis axis-${letter}`,
       at: () => [0, 1, 2].map((k) => (k === i ? WORLD_AXIS_LENGTH * 1.06 : 0)) as unknown as Vec3,
     }));
     for (const k of [0, 1, 2] as const) {
@@ -547,7 +573,7 @@ export class GimbalRig {
       const at = new Float64Array(3);
       labels.push({
         text: `${RING_ANGLES[k]} (${letter})${name}`,
-        className: `ring-label ring-${k + 1}${this.locked && k !== 1 ? ' locked' : ''}`,
+        className: `ring-label ring-${k + 1} axis-${letter.toLowerCase()}${this.locked && k !== 1 ? ' locked' : ''}`,
         at: () => rotateVec3(at, this.placed[k], local),
       });
     }

@@ -9,7 +9,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { watchConsole } from './console';
-import { distinctColours } from './pixels';
+import { colourAt, distinctColours } from './pixels';
 
 const open = async (page: Page, slug: string, query = '') => {
   const problems = watchConsole(page);
@@ -58,6 +58,22 @@ async function arcPoints(page: Page, ring: 0 | 1 | 2, turnDegrees: number, steps
   );
   return points.map((p) => p!);
 }
+
+/** The colour the canvas shows on ring `ring`, at a point of it no other ring hides. */
+async function ringColour(page: Page, ring: 0 | 1 | 2): Promise<number[]> {
+  const [point] = await arcPoints(page, ring, 0, 1);
+  return colourAt(page, page.locator('.stage-canvas'), point!.x, point!.y);
+}
+
+/** Which channel of an RGB colour stands out: the axis it shows (x red, y green, z blue). */
+const axisOfColour = ([r = 0, g = 0, b = 0]: number[]) =>
+  r > g + 40 && r > b + 40
+    ? 'x'
+    : g > r + 40 && g >= b - 30
+      ? 'y'
+      : b > r + 40 && b > g
+        ? 'z'
+        : '?';
 
 /** Drags ring `ring` by `turnDegrees` along its own arc, with the mouse. */
 async function dragRing(page: Page, ring: 0 | 1 | 2, turnDegrees: number, steps = 24) {
@@ -252,7 +268,20 @@ test.describe('at the lock α and γ do the same thing', () => {
 test('the sequence survives a copied link', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await open(page, 'yaw-pitch-roll');
+  // Each ring in its axis's colour, as every axis of the site: in ZYX the outer (yaw) ring is blue.
+  const tagAxes = () =>
+    page
+      .locator('.ring-tag')
+      .evaluateAll((tags) => tags.map((tag) => tag.className.replace(/.*axis-/, '')));
+  await expect.poll(tagAxes).toEqual(['z', 'y', 'x']);
+  await expect(page.locator('.stage-label.ring-1')).toHaveClass(/axis-z/);
+  expect(axisOfColour(await ringColour(page, 0))).toBe('z');
+  expect(axisOfColour(await ringColour(page, 1))).toBe('y');
+  expect(axisOfColour(await ringColour(page, 2))).toBe('x');
   await page.locator('.demo-controls select').selectOption('ZXZ');
+  await expect.poll(tagAxes).toEqual(['z', 'x', 'z']);
+  await expect.poll(async () => axisOfColour(await ringColour(page, 1))).toBe('x');
+  expect(axisOfColour(await ringColour(page, 2))).toBe('z');
   await expect(page.locator('.ring-slider.ring-2 label')).toContainText('em torno de X');
   await expect(page.locator('.ring-slider.ring-3 label')).toContainText('em torno de Z');
   await expect(page.locator('.stage-label.ring-1')).toHaveText(/^α \(Z\)/);

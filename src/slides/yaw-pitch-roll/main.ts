@@ -1,7 +1,8 @@
 /**
  * Slide 9, "Guinada, arfagem e rolagem": the airplane's three axes and the gimbal that realises an
- * Euler sequence, three nested rings (red, green, blue = yaw, pitch, roll for the aircraft sequence
- * ZYX). Every ring turns by dragging it, by its slider or by the slider's keys; any of the 12
+ * Euler sequence, three nested rings, each in its axis's colour (X red, Y green, Z blue: for the
+ * aircraft sequence ZYX yaw is blue and roll red, the other way round from the lecture's figure,
+ * which colours them RGB = yaw, pitch, roll). Every ring turns by dragging it, by its slider or by the slider's keys; any of the 12
  * intrinsic sequences can be mounted.
  */
 import 'katex/dist/katex.min.css';
@@ -26,8 +27,8 @@ mountSlide((context) => {
   const nosePoint = new Float64Array(3);
   const demo = new GimbalDemo(context, url.values, () => url.save(), {
     label: {
-      pt: 'Um avião preso a três anéis encaixados um no outro (um cardã): o externo vermelho, o do meio verde, o interno azul.',
-      en: 'An airplane held by three rings nested one in another (a gimbal): the outer one red, the middle one green, the inner one blue.',
+      pt: 'Um avião preso a três anéis encaixados um no outro (um cardã), cada anel na cor do eixo em torno do qual gira: X vermelho, Y verde, Z azul.',
+      en: 'An airplane held by three rings nested one in another (a gimbal), each ring in the colour of the axis it turns about: X red, Y green, Z blue.',
     },
     motionNames: true,
     onChange: ({ orientation }) => {
