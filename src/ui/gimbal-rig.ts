@@ -6,9 +6,12 @@
  * of the sequence, the middle ring about the outer ring's second axis, the inner ring about the
  * middle ring's third (src/math/gimbal.ts).
  *
- * Each ring can be dragged with the pointer (mouse, pen or finger): the ring under the pointer is
- * picked by a ray against the rings (ring-drag.ts) and turned by the angle swept about its axis;
- * anywhere else the drag orbits the camera. At the lock, the two rings whose axes line up are drawn
+ * Each ring can be dragged with the pointer (mouse, pen or finger): the ring under the pointer, or
+ * within a band of screen pixels beside it, is picked by a ray against the rings (ring-drag.ts) and
+ * turned by the angle swept about its axis; anywhere else the drag orbits the camera. The ring a
+ * press would take is outlined while the mouse hovers it. A press anywhere on the canvas gives it
+ * the keyboard: ← and → then turn the last ring taken (outlined too), ↑ and ↓ pick another, and
+ * the page does not change slide. At the lock, the two rings whose axes line up are drawn
  * with an amber outline, and the paths the model's tip would trace as α alone or γ alone changed
  * (dark solid, magenta dashed: colours no axis uses) fall on the same circle.
  *
@@ -69,8 +72,15 @@ export const LOCK_THRESHOLD = (0.25 * Math.PI) / 180;
 const SNAP = (1.5 * Math.PI) / 180;
 /** Where each ring's label sits, as an angle around the ring from its pin. */
 const LABEL_AT = [(50 * Math.PI) / 180, (130 * Math.PI) / 180, (230 * Math.PI) / 180] as const;
-/** Pick slack, CSS pixels: a finger is wider than a mouse pointer. */
-const SLACK = { mouse: 7, touch: 16 };
+/**
+ * How far beside a ring's drawn tube a press still takes it, CSS pixels: a finger (or a pen) is
+ * less precise than a mouse pointer.
+ */
+const SLACK = { mouse: 12, touch: 22 };
+/** The outline of the ring under the pointer: dark, so it shows on the light background. */
+const OUTLINE: Color = [0.12, 0.13, 0.16];
+/** A turn by the keyboard (with Shift, ten times as much). */
+const KEY_STEP = Math.PI / 180;
 const FIELD_OF_VIEW = Math.PI / 5;
 
 /** How an axis letter turns the airplane (nose +X, left wing +Y, fin +Z). */
@@ -129,8 +139,13 @@ export interface GimbalRigTestHook {
     turnRadians: number,
     phiRadians?: number,
   ): { x: number; y: number } | null;
-  /** The ring a mouse press at (x, y) (CSS pixels in the canvas) would take, or null. */
-  pickAt(x: number, y: number): RingIndex | null;
+  /**
+   * The ring a press at (x, y) (CSS pixels in the canvas) would take, or null; by a mouse unless
+   * `pointerType` says otherwise.
+   */
+  pickAt(x: number, y: number, pointerType?: string): RingIndex | null;
+  /** The ring drawn outlined (under the pointer, dragged, or the keys' when focused), or null. */
+  highlighted(): RingIndex | null;
   /**
    * Draws `frames` frames at once, each waited for, and returns their mean time in ms; with
    * `rebuildTraces` each frame also rebuilds the two paths, as a frame of a drag does.
@@ -168,6 +183,9 @@ export class GimbalRig {
   ];
   private locked = false;
   private hovered: RingIndex | null = null;
+  /** The ring the arrow keys turn: the last one taken by the pointer (or by ↑/↓). */
+  private selected: RingIndex = 0;
+  private focused = false;
   private drag: {
     ring: RingIndex;
     id: number;
@@ -176,7 +194,7 @@ export class GimbalRig {
   } | null = null;
   private readonly viewProjection = new Float32Array(16);
   private readonly unsubscribe: () => void;
-  private readonly listeners: [keyof HTMLElementEventMap, (event: PointerEvent) => void][] = [];
+  private readonly listeners: [keyof HTMLElementEventMap, EventListener][] = [];
 
   // GL resources (made in setup, again after a lost context).
   private renderer: MeshRenderer | undefined;
@@ -184,6 +202,7 @@ export class GimbalRig {
     | {
         rings: GpuMesh[];
         halos: GpuMesh[];
+        outlines: GpuMesh[];
         stand: GpuMesh;
         axes: GpuMesh;
         worldAxes: GpuMesh;
@@ -231,18 +250,25 @@ export class GimbalRig {
       },
       {
         hint: {
-          pt: 'Arraste um anel para girá-lo; arraste fora dos anéis para girar a câmera.',
-          en: 'Drag a ring to turn it; drag anywhere else to orbit the camera.',
+          pt: 'Arraste um anel para girá-lo; arraste fora dos anéis para girar a câmera. Depois de um clique na figura, ← e → giram o anel contornado, ↑ e ↓ escolhem outro.',
+          en: 'Drag a ring to turn it; drag anywhere else to orbit the camera. After a click on the picture, ← and → turn the outlined ring, ↑ and ↓ pick another.',
         },
       },
     );
     this.unsubscribe = onPreferencesChange(() => this.renderLabels());
     if (this.stage) {
+      const canvas = this.stage.canvas;
+      // Keys over the stage belong to the stage: a press anywhere on it gives it the keyboard.
+      canvas.tabIndex = 0;
       this.stage.claimPointer = (event) => this.onDown(event);
-      this.listen('pointermove', (event) => this.onMove(event));
-      this.listen('pointerup', (event) => this.onUp(event));
-      this.listen('pointercancel', (event) => this.onUp(event));
+      this.listen('pointerdown', () => canvas.focus({ preventScroll: true }));
+      this.listen('pointermove', (event) => this.onMove(event as PointerEvent));
+      this.listen('pointerup', (event) => this.onUp(event as PointerEvent));
+      this.listen('pointercancel', (event) => this.onUp(event as PointerEvent));
       this.listen('pointerleave', () => this.setHovered(null));
+      this.listen('keydown', (event) => this.onKey(event as KeyboardEvent));
+      this.listen('focus', () => this.setFocused(true));
+      this.listen('blur', () => this.setFocused(false));
       this.renderLabels();
       if (import.meta.env.MODE === 'test') window.gimbalRigTest = this.testHook();
     }
@@ -276,15 +302,14 @@ export class GimbalRig {
 
   dispose(): void {
     const canvas = this.stage?.canvas;
-    for (const [type, listener] of this.listeners)
-      canvas?.removeEventListener(type, listener as EventListener);
+    for (const [type, listener] of this.listeners) canvas?.removeEventListener(type, listener);
     this.unsubscribe();
     this.stage?.dispose();
     if (window.gimbalRigTest) delete window.gimbalRigTest;
   }
 
-  private listen(type: keyof HTMLElementEventMap, listener: (event: PointerEvent) => void): void {
-    this.stage?.canvas.addEventListener(type, listener as EventListener);
+  private listen(type: keyof HTMLElementEventMap, listener: EventListener): void {
+    this.stage?.canvas.addEventListener(type, listener);
     this.listeners.push([type, listener]);
   }
 
@@ -351,6 +376,10 @@ export class GimbalRig {
       halos: [0, 1, 2].map((k) =>
         createGpuMesh(gl, createTorus(RING_RADII[k as RingIndex], TUBE * 2.1, HALO, 32, 6)),
       ),
+      // Thinner than the amber halo, which it does not hide at the lock.
+      outlines: [0, 1, 2].map((k) =>
+        createGpuMesh(gl, createTorus(RING_RADII[k as RingIndex], TUBE * 1.7, OUTLINE, 32, 6)),
+      ),
       stand: createGpuMesh(gl, createGimbalStand(RING_RADII[0] + TUBE, STAND_REACH, STAND)),
       axes: createGpuMesh(gl, axisLines.segment([-1, 0, 0], [1, 0, 0], [1, 1, 1]).build()),
       worldAxes: createGpuMesh(gl, worldAxes.build()),
@@ -362,8 +391,8 @@ export class GimbalRig {
   private teardown(): void {
     this.renderer?.dispose();
     if (this.gpu) {
-      const { rings, halos, ...rest } = this.gpu;
-      for (const mesh of [...rings, ...halos, ...Object.values(rest)]) mesh.dispose();
+      const { rings, halos, outlines, ...rest } = this.gpu;
+      for (const mesh of [...rings, ...halos, ...outlines, ...Object.values(rest)]) mesh.dispose();
     }
     this.traceMeshes.alpha?.dispose();
     this.traceMeshes.gamma?.dispose();
@@ -420,7 +449,7 @@ export class GimbalRig {
     if (!renderer || !gpu) return;
     this.rebuildRings(gl, gpu);
     this.rebuildTraces(gl);
-    const active = this.drag?.ring ?? this.hovered;
+    const active = this.highlighted();
 
     renderer.begin(viewProjection);
     renderer.draw(gpu.worldAxes);
@@ -433,6 +462,15 @@ export class GimbalRig {
       renderer.draw(gpu.rings[k] as GpuMesh, this.placed[k]);
       if (k === active) renderer.begin(viewProjection);
       renderer.draw(gpu.axes, this.placed[k], [0, 0, 0], RING_RADII[k] + 0.35);
+    }
+    if (active !== null) {
+      // The ring a press would take (or being dragged, or the keys'): a dark outline, the back
+      // faces of a fatter torus.
+      renderer.begin(viewProjection, { ambient: 1 });
+      gl.cullFace(gl.FRONT);
+      renderer.draw(gpu.outlines[active] as GpuMesh, this.placed[active]);
+      gl.cullFace(gl.BACK);
+      renderer.begin(viewProjection);
     }
     if (this.traces) {
       const { alpha, gamma } = this.traceCircles;
@@ -474,6 +512,11 @@ export class GimbalRig {
     }));
   }
 
+  /** The ring drawn outlined: the one dragged, else the one hovered, else the keys' when focused. */
+  private highlighted(): RingIndex | null {
+    return this.drag?.ring ?? this.hovered ?? (this.focused ? this.selected : null);
+  }
+
   /** The ring under the pointer, with the grabbed point, or null. */
   private pick(event: PointerEvent): { ring: RingIndex; point: vec3; view: View } | null {
     const view = this.view();
@@ -492,6 +535,7 @@ export class GimbalRig {
     const canvas = this.stage?.canvas;
     if (!picked || !canvas) return false;
     const axis = ringAxis(new Float64Array(3), this.frames, this.order, picked.ring);
+    this.selected = picked.ring;
     this.drag = {
       ring: picked.ring,
       id: event.pointerId,
@@ -544,6 +588,30 @@ export class GimbalRig {
     if (canvas) canvas.style.cursor = this.hovered === null ? '' : 'grab';
     this.stage?.requestRender();
     this.options.onDragEnd();
+  }
+
+  /** ←/→ turn the selected ring, ↑/↓ select the ring outside or inside it; the page keeps them. */
+  private onKey(event: KeyboardEvent): void {
+    if (this.drag || event.altKey || event.ctrlKey || event.metaKey) return;
+    const step = event.shiftKey ? 10 * KEY_STEP : KEY_STEP;
+    if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
+      const ring = this.selected;
+      this.angles[ring] = wrapAngle(
+        (this.angles[ring] as number) + (event.key === 'ArrowRight' ? step : -step),
+      );
+      this.changed();
+      this.options.onDrag([this.angles[0], this.angles[1], this.angles[2]] as Angles);
+    } else if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
+      const next = this.selected + (event.key === 'ArrowDown' ? 1 : -1);
+      this.selected = Math.max(0, Math.min(2, next)) as RingIndex;
+      this.stage?.requestRender();
+    } else return;
+    event.preventDefault();
+  }
+
+  private setFocused(focused: boolean): void {
+    this.focused = focused;
+    this.stage?.requestRender();
   }
 
   private setHovered(ring: RingIndex | null): void {
@@ -600,12 +668,13 @@ export class GimbalRig {
           ? { x: screen[0] as number, y: screen[1] as number }
           : null;
       },
-      pickAt: (x, y) => {
+      pickAt: (x, y, pointerType = 'mouse') => {
         const box = this.stage?.canvas.getBoundingClientRect();
         if (!box) return null;
-        const event = { clientX: box.left + x, clientY: box.top + y, pointerType: 'mouse' };
+        const event = { clientX: box.left + x, clientY: box.top + y, pointerType };
         return this.pick(event as PointerEvent)?.ring ?? null;
       },
+      highlighted: () => this.highlighted(),
       timeFrames: (count, rebuildTraces = false) => {
         const canvas = this.stage?.canvas;
         const gl = canvas?.getContext('webgl2');

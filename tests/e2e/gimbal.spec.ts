@@ -9,7 +9,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { watchConsole } from './console';
-import { colourAt, distinctColours } from './pixels';
+import { colourAt, coloursAt, distinctColours } from './pixels';
 
 const open = async (page: Page, slug: string, query = '') => {
   const problems = watchConsole(page);
@@ -39,6 +39,19 @@ async function angleOf(page: Page, ring: 1 | 2 | 3): Promise<number> {
  * ring). The handle turns with the ring, so every point is taken before a drag starts.
  */
 async function arcPoints(page: Page, ring: 0 | 1 | 2, turnDegrees: number, steps: number) {
+  const phi = await takenPhi(page, ring);
+  const points = await page.evaluate(
+    ([k, turn, phi, steps]) =>
+      Array.from({ length: steps! + 1 }, (_, i) =>
+        window.gimbalRigTest!.ringHandle(k as 0 | 1 | 2, (turn! * i) / steps!, phi!),
+      ),
+    [ring, (turnDegrees * Math.PI) / 180, phi, steps],
+  );
+  return points.map((p) => p!);
+}
+
+/** The angle around ring `ring` from its pin of a point that a press takes (no ring hides it). */
+async function takenPhi(page: Page, ring: 0 | 1 | 2): Promise<number> {
   const phi = await page.evaluate((k) => {
     const hook = window.gimbalRigTest!;
     for (const degrees of [65, 115, 245, 295, 40, 140, 220, 320, 90, 270]) {
@@ -49,14 +62,7 @@ async function arcPoints(page: Page, ring: 0 | 1 | 2, turnDegrees: number, steps
     return null;
   }, ring);
   expect(phi).not.toBeNull();
-  const points = await page.evaluate(
-    ([k, turn, phi, steps]) =>
-      Array.from({ length: steps! + 1 }, (_, i) =>
-        window.gimbalRigTest!.ringHandle(k as 0 | 1 | 2, (turn! * i) / steps!, phi!),
-      ),
-    [ring, (turnDegrees * Math.PI) / 180, phi, steps],
-  );
-  return points.map((p) => p!);
+  return phi!;
 }
 
 /** The colour the canvas shows on ring `ring`, at a point of it no other ring hides. */
@@ -197,6 +203,100 @@ test.describe('dragging a ring', () => {
     expect(await angleOf(page, 1)).toBeCloseTo(60, 0);
     expect(await angleOf(page, 2)).toBe(-20);
     expect(await angleOf(page, 3)).toBe(15);
+  });
+
+  test('a press a few pixels off a ring takes it, hovering outlines it, and ← → then stay on the stage', async ({
+    page,
+  }) => {
+    const problems = await open(page, 'yaw-pitch-roll', '?alpha=30&beta=-20&gamma=15');
+    const canvas = page.locator('.stage-canvas');
+    const box = (await canvas.boundingBox())!;
+    // A point of the outer ring's centre line, and the screen direction straight off it, along
+    // which no other ring lies for 40 px.
+    const { on, nx, ny } = (await page.evaluate(() => {
+      const hook = window.gimbalRigTest!;
+      for (let degrees = 0; degrees < 360; degrees += 10) {
+        const phi = (degrees * Math.PI) / 180;
+        const on = hook.ringHandle(0, 0, phi);
+        const ahead = hook.ringHandle(0, 0, phi + 0.01);
+        if (!on || !ahead || hook.pickAt(on.x, on.y) !== 0) continue;
+        const length = Math.hypot(ahead.x - on.x, ahead.y - on.y);
+        for (const side of [1, -1]) {
+          const nx = (-side * (ahead.y - on.y)) / length,
+            ny = (side * (ahead.x - on.x)) / length;
+          let clear = true;
+          for (let d = 1; d <= 40 && clear; d++) {
+            const ring = hook.pickAt(on.x + d * nx, on.y + d * ny, 'touch');
+            clear = ring === 0 || ring === null;
+          }
+          if (clear) return { on, nx, ny };
+        }
+      }
+      return null;
+    }))!;
+    const off = (pixels: number) => ({ x: on.x + pixels * nx, y: on.y + pixels * ny });
+    const pick = (p: { x: number; y: number }, pointerType = 'mouse') =>
+      page.evaluate(([x, y, type]) => window.gimbalRigTest!.pickAt(x!, y!, type), [
+        p.x,
+        p.y,
+        pointerType,
+      ] as const);
+    // The band: 15 px off the ring's line a mouse takes it; 26 px off only a finger does.
+    expect(await pick(off(15))).toBe(0);
+    expect(await pick(off(26))).toBeNull();
+    expect(await pick(off(26), 'touch')).toBe(0);
+
+    // Hovering outlines the ring (dark grey pixels just outside its tube) before any press.
+    const line = Array.from({ length: 12 }, (_, i) => {
+      const p = off(2 + i);
+      return [p.x, p.y] as const;
+    });
+    const dark = async () =>
+      (await coloursAt(page, canvas, line)).filter(
+        ([r = 0, g = 0, b = 0]) => r + g + b < 200 && b - r < 30,
+      ).length;
+    expect(await dark()).toBe(0);
+    await page.mouse.move(box.x + off(15).x, box.y + off(15).y);
+    await expect.poll(() => page.evaluate(() => window.gimbalRigTest!.highlighted())).toBe(0);
+    await expect(canvas).toHaveCSS('cursor', 'grab');
+    await expect.poll(dark).toBeGreaterThan(1);
+
+    // A drag from there turns the ring, not the camera.
+    const label = page.locator('.stage-label.world-axis').first();
+    const labelBefore = await label.boundingBox();
+    const path = await page.evaluate(
+      ([x, y]) => {
+        // The ring's points near the one pressed, as the ring turns by 0 … 30°.
+        const hook = window.gimbalRigTest!;
+        let phi = 0;
+        for (let d = 0, best = Infinity; d < 360; d += 0.5) {
+          const p = hook.ringHandle(0, 0, (d * Math.PI) / 180)!;
+          const miss = Math.hypot(p.x - x!, p.y - y!);
+          if (miss < best) [best, phi] = [miss, (d * Math.PI) / 180];
+        }
+        return Array.from({ length: 13 }, (_, i) => hook.ringHandle(0, (i * Math.PI) / 36, phi)!);
+      },
+      [on.x, on.y] as const,
+    );
+    await page.mouse.down();
+    for (const p of path.slice(1))
+      await page.mouse.move(box.x + p.x + 15 * nx, box.y + p.y + 15 * ny);
+    await page.mouse.up();
+    await expect.poll(() => angleOf(page, 1)).toBeGreaterThan(45);
+    expect((await label.boundingBox())?.x).toBe(labelBefore?.x);
+
+    // The keys now belong to the stage: → turns the ring just dragged by 1°, and the page stays.
+    const dragged = await angleOf(page, 1);
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => angleOf(page, 1)).toBeCloseTo(dragged + 1, 5);
+    expect(new URL(page.url()).pathname).toContain('/slides/yaw-pitch-roll/');
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('ArrowLeft');
+    await expect.poll(() => angleOf(page, 2)).toBe(-21);
+    expect(await angleOf(page, 1)).toBeCloseTo(dragged, 5);
+    expect(new URL(page.url()).pathname).toContain('/slides/yaw-pitch-roll/');
+    expect(problems).toEqual([]);
   });
 
   test('snaps the middle ring onto the lock when dragged close to it', async ({ page }) => {
