@@ -23,7 +23,10 @@ async function readScreenshot(
       const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
       if (points)
         return points.flatMap(([x, y]) => {
-          const i = 4 * (Math.round(y) * bitmap.width + Math.round(x));
+          const [column, row] = [Math.round(x), Math.round(y)];
+          if (column < 0 || row < 0 || column >= bitmap.width || row >= bitmap.height)
+            return [0, 0, 0];
+          const i = 4 * (row * bitmap.width + column);
           return [data[i]!, data[i + 1]!, data[i + 2]!];
         });
       const colours = new Set<number>();
