@@ -1,20 +1,26 @@
 /**
- * The gimbal rig of the slides on Euler angles and gimbal lock: three nested rings, coloured red,
- * green and blue from the outside in (the lecture's RGB = yaw, pitch, roll), carrying the airplane.
- * The outer ring turns about the world's first axis of the sequence, the middle ring about the outer
- * ring's second axis, the inner ring about the middle ring's third (src/math/gimbal.ts).
+ * The gimbal rig of the slides on Euler angles and gimbal lock: three nested rings carrying the
+ * airplane, each coloured by the axis it turns about, as every axis on the site: X red, Y green,
+ * Z blue (the lecture's figure colours them by place instead, RGB = yaw, pitch, roll, so its red
+ * ring turns about z; the slide's text says so). The outer ring turns about the world's first axis
+ * of the sequence, the middle ring about the outer ring's second axis, the inner ring about the
+ * middle ring's third (src/math/gimbal.ts).
  *
- * Each ring can be dragged with the pointer (mouse, pen or finger): the ring under the pointer is
- * picked by a ray against the rings (ring-drag.ts) and turned by the angle swept about its axis;
- * anywhere else the drag orbits the camera. At the lock, the two rings whose axes line up are drawn
+ * Each ring can be dragged with the pointer (mouse, pen or finger): the ring under the pointer, or
+ * within a band of screen pixels beside it, is picked by a ray against the rings (ring-drag.ts) and
+ * turned by the angle swept about its axis; anywhere else the drag orbits the camera. The ring a
+ * press would take is outlined while the mouse hovers it. A press anywhere on the canvas gives it
+ * the keyboard: ← and → then turn the last ring taken (outlined too), ↑ and ↓ pick another, and
+ * the page does not change slide. At the lock, the two rings whose axes line up are drawn
  * with an amber outline, and the paths the model's tip would trace as α alone or γ alone changed
- * (red solid, blue dashed) fall on the same circle.
+ * (dark solid, magenta dashed: colours no axis uses) fall on the same circle.
  *
  * The rig draws and reports; the slide owns the angles' controls and the URL.
  */
 import type { mat4, quat, vec3 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../gl/buffers';
 import {
+  AXIS_COLORS,
   createAirplane,
   createGimbalRing,
   createGimbalStand,
@@ -50,14 +56,13 @@ export type Angles = readonly [number, number, number];
 export const RING_RADII = [2.05, 1.75, 1.45] as const;
 const TUBE = 0.055;
 const STAND_REACH = 2.32;
-export const RING_COLORS: readonly [Color, Color, Color] = [
-  [0.84, 0.2, 0.2],
-  [0.18, 0.62, 0.3],
-  [0.2, 0.42, 0.88],
-];
+/** The paths of the traced point, α alone and γ alone: colours no axis uses. */
+export const PATH_COLORS: { readonly alpha: Color; readonly gamma: Color } = {
+  alpha: [0.2, 0.22, 0.28],
+  gamma: [0.8, 0.2, 0.62],
+};
 const HALO: Color = [1, 0.74, 0.1];
 const STAND: Color = [0.48, 0.5, 0.54];
-const WORLD_AXIS: Color = [0.62, 0.62, 0.6];
 const WORLD_AXIS_LENGTH = 2.2;
 /** The greek letter of each ring's angle. */
 export const RING_ANGLES = ['α', 'β', 'γ'] as const;
@@ -67,8 +72,15 @@ export const LOCK_THRESHOLD = (0.25 * Math.PI) / 180;
 const SNAP = (1.5 * Math.PI) / 180;
 /** Where each ring's label sits, as an angle around the ring from its pin. */
 const LABEL_AT = [(50 * Math.PI) / 180, (130 * Math.PI) / 180, (230 * Math.PI) / 180] as const;
-/** Pick slack, CSS pixels: a finger is wider than a mouse pointer. */
-const SLACK = { mouse: 7, touch: 16 };
+/**
+ * How far beside a ring's drawn tube a press still takes it, CSS pixels: a finger (or a pen) is
+ * less precise than a mouse pointer.
+ */
+const SLACK = { mouse: 12, touch: 22 };
+/** The outline of the ring under the pointer: dark, so it shows on the light background. */
+const OUTLINE: Color = [0.12, 0.13, 0.16];
+/** A turn by the keyboard (with Shift, ten times as much). */
+const KEY_STEP = Math.PI / 180;
 const FIELD_OF_VIEW = Math.PI / 5;
 
 /** How an axis letter turns the airplane (nose +X, left wing +Y, fin +Z). */
@@ -77,6 +89,17 @@ export const MOTION_NAMES: Readonly<Record<'X' | 'Y' | 'Z', Bilingual>> = {
   Y: { pt: 'arfagem', en: 'pitch' },
   Z: { pt: 'guinada', en: 'yaw' },
 };
+
+/** Ring `ring`'s colour: that of the axis it turns about (X red, Y green, Z blue). */
+export function ringColor(order: AxisOrder, ring: RingIndex): Color {
+  return AXIS_COLORS[sequenceAxes(order)[ring]];
+}
+
+/** A world axis's line: its colour, faded toward white so the rings stand out in front of it. */
+function worldAxisColor(axis: 0 | 1 | 2): Color {
+  const [r, g, b] = AXIS_COLORS[axis];
+  return [0.5 + 0.5 * r, 0.5 + 0.5 * g, 0.5 + 0.5 * b];
+}
 
 /** The point of the airplane whose path is traced (its nose, or its left wing tip), named. */
 export function tracedPoint(order: AxisOrder): { point: Vec3; name: Bilingual } {
@@ -116,8 +139,13 @@ export interface GimbalRigTestHook {
     turnRadians: number,
     phiRadians?: number,
   ): { x: number; y: number } | null;
-  /** The ring a mouse press at (x, y) (CSS pixels in the canvas) would take, or null. */
-  pickAt(x: number, y: number): RingIndex | null;
+  /**
+   * The ring a press at (x, y) (CSS pixels in the canvas) would take, or null; by a mouse unless
+   * `pointerType` says otherwise.
+   */
+  pickAt(x: number, y: number, pointerType?: string): RingIndex | null;
+  /** The ring drawn outlined (under the pointer, dragged, or the keys' when focused), or null. */
+  highlighted(): RingIndex | null;
   /**
    * Draws `frames` frames at once, each waited for, and returns their mean time in ms; with
    * `rebuildTraces` each frame also rebuilds the two paths, as a frame of a drag does.
@@ -155,6 +183,9 @@ export class GimbalRig {
   ];
   private locked = false;
   private hovered: RingIndex | null = null;
+  /** The ring the arrow keys turn: the last one taken by the pointer (or by ↑/↓). */
+  private selected: RingIndex = 0;
+  private focused = false;
   private drag: {
     ring: RingIndex;
     id: number;
@@ -163,7 +194,7 @@ export class GimbalRig {
   } | null = null;
   private readonly viewProjection = new Float32Array(16);
   private readonly unsubscribe: () => void;
-  private readonly listeners: [keyof HTMLElementEventMap, (event: PointerEvent) => void][] = [];
+  private readonly listeners: [keyof HTMLElementEventMap, EventListener][] = [];
 
   // GL resources (made in setup, again after a lost context).
   private renderer: MeshRenderer | undefined;
@@ -171,6 +202,7 @@ export class GimbalRig {
     | {
         rings: GpuMesh[];
         halos: GpuMesh[];
+        outlines: GpuMesh[];
         stand: GpuMesh;
         axes: GpuMesh;
         worldAxes: GpuMesh;
@@ -178,6 +210,8 @@ export class GimbalRig {
         marker: GpuMesh;
       }
     | undefined;
+  /** The sequence the ring meshes were coloured for (a new sequence may recolour them). */
+  private builtRingsFor: AxisOrder | null = null;
   private traceMeshes: { alpha: GpuMesh | null; gamma: GpuMesh | null } = {
     alpha: null,
     gamma: null,
@@ -216,18 +250,25 @@ export class GimbalRig {
       },
       {
         hint: {
-          pt: 'Arraste um anel para girá-lo; arraste fora dos anéis para girar a câmera.',
-          en: 'Drag a ring to turn it; drag anywhere else to orbit the camera.',
+          pt: 'Arraste um anel para girá-lo; arraste fora dos anéis para girar a câmera. Depois de um clique na figura, ← e → giram o anel contornado, ↑ e ↓ escolhem outro.',
+          en: 'Drag a ring to turn it; drag anywhere else to orbit the camera. After a click on the picture, ← and → turn the outlined ring, ↑ and ↓ pick another.',
         },
       },
     );
     this.unsubscribe = onPreferencesChange(() => this.renderLabels());
     if (this.stage) {
+      const canvas = this.stage.canvas;
+      // Keys over the stage belong to the stage: a press anywhere on it gives it the keyboard.
+      canvas.tabIndex = 0;
       this.stage.claimPointer = (event) => this.onDown(event);
-      this.listen('pointermove', (event) => this.onMove(event));
-      this.listen('pointerup', (event) => this.onUp(event));
-      this.listen('pointercancel', (event) => this.onUp(event));
+      this.listen('pointerdown', () => canvas.focus({ preventScroll: true }));
+      this.listen('pointermove', (event) => this.onMove(event as PointerEvent));
+      this.listen('pointerup', (event) => this.onUp(event as PointerEvent));
+      this.listen('pointercancel', (event) => this.onUp(event as PointerEvent));
       this.listen('pointerleave', () => this.setHovered(null));
+      this.listen('keydown', (event) => this.onKey(event as KeyboardEvent));
+      this.listen('focus', () => this.setFocused(true));
+      this.listen('blur', () => this.setFocused(false));
       this.renderLabels();
       if (import.meta.env.MODE === 'test') window.gimbalRigTest = this.testHook();
     }
@@ -261,15 +302,14 @@ export class GimbalRig {
 
   dispose(): void {
     const canvas = this.stage?.canvas;
-    for (const [type, listener] of this.listeners)
-      canvas?.removeEventListener(type, listener as EventListener);
+    for (const [type, listener] of this.listeners) canvas?.removeEventListener(type, listener);
     this.unsubscribe();
     this.stage?.dispose();
     if (window.gimbalRigTest) delete window.gimbalRigTest;
   }
 
-  private listen(type: keyof HTMLElementEventMap, listener: (event: PointerEvent) => void): void {
-    this.stage?.canvas.addEventListener(type, listener as EventListener);
+  private listen(type: keyof HTMLElementEventMap, listener: EventListener): void {
+    this.stage?.canvas.addEventListener(type, listener);
     this.listeners.push([type, listener]);
   }
 
@@ -324,26 +364,21 @@ export class GimbalRig {
     this.traceMeshes = { alpha: null, gamma: null };
     this.builtRadii = { alpha: -1, gamma: -1 };
     const worldAxes = new MeshBuilder('lines');
-    for (let i = 0; i < 3; i++) {
+    for (const i of [0, 1, 2] as const) {
       const end = [0, 0, 0].map((_, k) => (k === i ? WORLD_AXIS_LENGTH : 0)) as unknown as Vec3;
-      worldAxes.segment([-end[0], -end[1], -end[2]], end, WORLD_AXIS);
+      worldAxes.segment([-end[0], -end[1], -end[2]], end, worldAxisColor(i));
     }
     // Each ring's axis as a thin line in its colour, past the ring on both sides.
     const axisLines = new MeshBuilder('lines');
+    this.builtRingsFor = null;
     this.gpu = {
-      rings: [0, 1, 2].map((k) =>
-        createGpuMesh(
-          gl,
-          createGimbalRing(
-            RING_RADII[k as RingIndex],
-            TUBE,
-            RING_COLORS[k as RingIndex],
-            k === 0 ? RING_RADII[0] + TUBE : RING_RADII[(k - 1) as RingIndex],
-          ),
-        ),
-      ),
+      rings: [],
       halos: [0, 1, 2].map((k) =>
         createGpuMesh(gl, createTorus(RING_RADII[k as RingIndex], TUBE * 2.1, HALO, 32, 6)),
+      ),
+      // Thinner than the amber halo, which it does not hide at the lock.
+      outlines: [0, 1, 2].map((k) =>
+        createGpuMesh(gl, createTorus(RING_RADII[k as RingIndex], TUBE * 1.7, OUTLINE, 32, 6)),
       ),
       stand: createGpuMesh(gl, createGimbalStand(RING_RADII[0] + TUBE, STAND_REACH, STAND)),
       axes: createGpuMesh(gl, axisLines.segment([-1, 0, 0], [1, 0, 0], [1, 1, 1]).build()),
@@ -356,8 +391,8 @@ export class GimbalRig {
   private teardown(): void {
     this.renderer?.dispose();
     if (this.gpu) {
-      const { rings, halos, ...rest } = this.gpu;
-      for (const mesh of [...rings, ...halos, ...Object.values(rest)]) mesh.dispose();
+      const { rings, halos, outlines, ...rest } = this.gpu;
+      for (const mesh of [...rings, ...halos, ...outlines, ...Object.values(rest)]) mesh.dispose();
     }
     this.traceMeshes.alpha?.dispose();
     this.traceMeshes.gamma?.dispose();
@@ -367,12 +402,30 @@ export class GimbalRig {
     this.gpu = undefined;
   }
 
+  /** Builds the rings again in their axes' colours when the sequence has changed. */
+  private rebuildRings(gl: WebGL2RenderingContext, gpu: { rings: GpuMesh[] }): void {
+    if (this.builtRingsFor === this.order) return;
+    for (const mesh of gpu.rings) mesh.dispose();
+    gpu.rings = ([0, 1, 2] as const).map((k) =>
+      createGpuMesh(
+        gl,
+        createGimbalRing(
+          RING_RADII[k],
+          TUBE,
+          ringColor(this.order, k),
+          k === 0 ? RING_RADII[0] + TUBE : RING_RADII[(k - 1) as RingIndex],
+        ),
+      ),
+    );
+    this.builtRingsFor = this.order;
+  }
+
   /** Builds the two paths' meshes again where their radius changed (the rest is a transform). */
   private rebuildTraces(gl: WebGL2RenderingContext): void {
     const style = {
-      alpha: { width: 0.022, color: RING_COLORS[0], dashed: false },
-      // A little thicker, so at the lock its dashes show on top of the solid red path.
-      gamma: { width: 0.032, color: RING_COLORS[2], dashed: true },
+      alpha: { width: 0.022, color: PATH_COLORS.alpha, dashed: false },
+      // A little thicker, so at the lock its dashes show on top of the solid path.
+      gamma: { width: 0.032, color: PATH_COLORS.gamma, dashed: true },
     };
     for (const name of ['alpha', 'gamma'] as const) {
       const radius = this.traceCircles[name].radius;
@@ -394,8 +447,9 @@ export class GimbalRig {
     const renderer = this.renderer;
     const gpu = this.gpu;
     if (!renderer || !gpu) return;
+    this.rebuildRings(gl, gpu);
     this.rebuildTraces(gl);
-    const active = this.drag?.ring ?? this.hovered;
+    const active = this.highlighted();
 
     renderer.begin(viewProjection);
     renderer.draw(gpu.worldAxes);
@@ -408,6 +462,15 @@ export class GimbalRig {
       renderer.draw(gpu.rings[k] as GpuMesh, this.placed[k]);
       if (k === active) renderer.begin(viewProjection);
       renderer.draw(gpu.axes, this.placed[k], [0, 0, 0], RING_RADII[k] + 0.35);
+    }
+    if (active !== null) {
+      // The ring a press would take (or being dragged, or the keys'): a dark outline, the back
+      // faces of a fatter torus.
+      renderer.begin(viewProjection, { ambient: 1 });
+      gl.cullFace(gl.FRONT);
+      renderer.draw(gpu.outlines[active] as GpuMesh, this.placed[active]);
+      gl.cullFace(gl.BACK);
+      renderer.begin(viewProjection);
     }
     if (this.traces) {
       const { alpha, gamma } = this.traceCircles;
@@ -449,6 +512,11 @@ export class GimbalRig {
     }));
   }
 
+  /** The ring drawn outlined: the one dragged, else the one hovered, else the keys' when focused. */
+  private highlighted(): RingIndex | null {
+    return this.drag?.ring ?? this.hovered ?? (this.focused ? this.selected : null);
+  }
+
   /** The ring under the pointer, with the grabbed point, or null. */
   private pick(event: PointerEvent): { ring: RingIndex; point: vec3; view: View } | null {
     const view = this.view();
@@ -467,6 +535,7 @@ export class GimbalRig {
     const canvas = this.stage?.canvas;
     if (!picked || !canvas) return false;
     const axis = ringAxis(new Float64Array(3), this.frames, this.order, picked.ring);
+    this.selected = picked.ring;
     this.drag = {
       ring: picked.ring,
       id: event.pointerId,
@@ -521,6 +590,30 @@ export class GimbalRig {
     this.options.onDragEnd();
   }
 
+  /** ←/→ turn the selected ring, ↑/↓ select the ring outside or inside it; the page keeps them. */
+  private onKey(event: KeyboardEvent): void {
+    if (this.drag || event.altKey || event.ctrlKey || event.metaKey) return;
+    const step = event.shiftKey ? 10 * KEY_STEP : KEY_STEP;
+    if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
+      const ring = this.selected;
+      this.angles[ring] = wrapAngle(
+        (this.angles[ring] as number) + (event.key === 'ArrowRight' ? step : -step),
+      );
+      this.changed();
+      this.options.onDrag([this.angles[0], this.angles[1], this.angles[2]] as Angles);
+    } else if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
+      const next = this.selected + (event.key === 'ArrowDown' ? 1 : -1);
+      this.selected = Math.max(0, Math.min(2, next)) as RingIndex;
+      this.stage?.requestRender();
+    } else return;
+    event.preventDefault();
+  }
+
+  private setFocused(focused: boolean): void {
+    this.focused = focused;
+    this.stage?.requestRender();
+  }
+
   private setHovered(ring: RingIndex | null): void {
     if (ring === this.hovered) return;
     this.hovered = ring;
@@ -533,9 +626,10 @@ export class GimbalRig {
 
   private renderLabels(): void {
     if (!this.stage) return;
-    const labels: StageLabel[] = (['X', 'Y', 'Z'] as const).map((letter, i) => ({
+    // The world's axes in lower case, as the site writes them (upper case is the rings' own).
+    const labels: StageLabel[] = (['x', 'y', 'z'] as const).map((letter, i) => ({
       text: letter,
-      className: 'world-axis',
+      className: `world-axis axis-${letter}`,
       at: () => [0, 1, 2].map((k) => (k === i ? WORLD_AXIS_LENGTH * 1.06 : 0)) as unknown as Vec3,
     }));
     for (const k of [0, 1, 2] as const) {
@@ -547,7 +641,7 @@ export class GimbalRig {
       const at = new Float64Array(3);
       labels.push({
         text: `${RING_ANGLES[k]} (${letter})${name}`,
-        className: `ring-label ring-${k + 1}${this.locked && k !== 1 ? ' locked' : ''}`,
+        className: `ring-label ring-${k + 1} axis-${letter.toLowerCase()}${this.locked && k !== 1 ? ' locked' : ''}`,
         at: () => rotateVec3(at, this.placed[k], local),
       });
     }
@@ -574,12 +668,13 @@ export class GimbalRig {
           ? { x: screen[0] as number, y: screen[1] as number }
           : null;
       },
-      pickAt: (x, y) => {
+      pickAt: (x, y, pointerType = 'mouse') => {
         const box = this.stage?.canvas.getBoundingClientRect();
         if (!box) return null;
-        const event = { clientX: box.left + x, clientY: box.top + y, pointerType: 'mouse' };
+        const event = { clientX: box.left + x, clientY: box.top + y, pointerType };
         return this.pick(event as PointerEvent)?.ring ?? null;
       },
+      highlighted: () => this.highlighted(),
       timeFrames: (count, rebuildTraces = false) => {
         const canvas = this.stage?.canvas;
         const gl = canvas?.getContext('webgl2');
