@@ -385,6 +385,13 @@ test.describe('arcball: the student’s OBJ file', () => {
     const ball = await ballInfo(page);
     await drag(page, [pixel(ball, 0, 0), pixel(ball, 0.3, 0)]);
     expect((await orientation(page))[3]).toBeLessThan(1);
+    // One triangle is written in the singular.
+    await page.locator('.file-input').setInputFiles({
+      name: 'um.obj',
+      mimeType: 'text/plain',
+      buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'),
+    });
+    await expect(status(page)).toContainText('“um.obj”: 1 triângulo, 3 vértices');
     expect(problems).toEqual([]);
   });
 

@@ -495,8 +495,8 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
     const triangles = result.triangles;
     say(
       {
-        pt: `“${objName}”: ${formatCount(triangles, 'pt')} triângulos, ${formatCount(result.vertices, 'pt')} vértices, centrado e ajustado à esfera.`,
-        en: `“${objName}”: ${formatCount(triangles, 'en')} triangles, ${formatCount(result.vertices, 'en')} vertices, centred and fitted to the sphere.`,
+        pt: `“${objName}”: ${formatCount(triangles, 'pt')} ${triangles === 1 ? 'triângulo' : 'triângulos'}, ${formatCount(result.vertices, 'pt')} vértices, centrado e ajustado à esfera.`,
+        en: `“${objName}”: ${formatCount(triangles, 'en')} ${triangles === 1 ? 'triangle' : 'triangles'}, ${formatCount(result.vertices, 'en')} vertices, centred and fitted to the sphere.`,
       },
       false,
     );

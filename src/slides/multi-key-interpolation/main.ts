@@ -642,7 +642,7 @@ mountSlide((context) => {
     );
     const heads: Bilingual[] = [
       { pt: 'Método', en: 'Method' },
-      { pt: 'q(t) = ⟨q0; (q1, q2, q3)⟩', en: 'q(t) = ⟨q0, (q1, q2, q3)⟩' },
+      { pt: 'q(t) = ⟨q0; (q1; q2; q3)⟩', en: 'q(t) = ⟨q0, (q1, q2, q3)⟩' },
       { pt: '|ω(t)|', en: '|ω(t)|' },
     ];
     nowHead.forEach((cell, i) => (cell.textContent = t(heads[i] as Bilingual)));
