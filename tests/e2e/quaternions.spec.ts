@@ -337,13 +337,27 @@ test.describe('quaternion-rotation', () => {
     await swap.click();
     await expect(page).toHaveURL(/order=12/);
     await expect(chosen(page)).toContainText(scalarFirst(q12, 4));
-    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ ≠ q₁q₂');
+    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ ≠ ±q₁q₂: different rotations');
     // The same axis: both orders agree.
     await page.getByRole('button', { name: 'a₂ = a₁ (same axis)' }).click();
     const same = await chosen(page).innerText();
     await swap.click();
     await expect(chosen(page)).toHaveText(same);
-    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ = q₁q₂');
+    const verdict = page.locator('.order-verdict');
+    await expect(verdict).toContainText('q₂q₁ = q₁q₂');
+    await expect(verdict).toContainText('The axes lie on one line (a₂ = ±a₁)');
+    // Half turns about x and y: q₁q₂ = k, q₂q₁ = −k, opposite quaternions of one rotation.
+    await page.getByRole('button', { name: 'Half turns about x and y' }).click();
+    await expect(page).toHaveURL(/lang=en&th1=180&th2=180$/);
+    await expect(verdict).toHaveText(
+      'q₂q₁ = −q₁q₂: opposite quaternions, the same rotation. These are two half turns about perpendicular axes: the airplane does not see the order, the quaternion’s sign does.',
+    );
+    await expect(verdict).toHaveClass(/\bsame\b/);
+    const composite = page.locator('.composite');
+    await expect(composite).toHaveText([
+      '0.0000 + 0.0000i + 0.0000j − 1.0000k: 180.0° about (0.000, 0.000, 1.000)',
+      '0.0000 + 0.0000i + 0.0000j + 1.0000k: 180.0° about (0.000, 0.000, 1.000)',
+    ]);
     expect(problems).toEqual([]);
   });
 
@@ -355,6 +369,8 @@ test.describe('quaternion-rotation', () => {
     await expect(page.locator('.demo-readouts')).toContainText('q₁ = ⟨cos 180.0°, a₁ sin 180.0°⟩');
     const first = page.locator('.demo-readouts .quaternion-readout').first().locator('.value');
     await expect(first).toHaveText(['−1.0000', '0.0000', '0.0000', '0.0000']);
-    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ = q₁q₂');
+    await expect(page.locator('.order-verdict')).toContainText(
+      'q₂q₁ = q₁q₂: here the order does not matter. One of the turns is none (0° or 360°, q = ±1)',
+    );
   });
 });

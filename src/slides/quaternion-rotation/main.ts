@@ -3,7 +3,8 @@
  * q = ⟨cos θ/2, a sin θ/2⟩, unit because a is. Two rotations compose by the product, q = q2 q1
  * applying q1 first. The reader picks two axes on a glass sphere (drag, or longitude and latitude)
  * and two angles, watches the airplane make the two turns in order, and swaps the order: q1 q2 is
- * another rotation unless the axes agree.
+ * the same quaternion when the axes lie on one line or a turn is null, the opposite quaternion (the
+ * same rotation) for half turns about perpendicular axes, and another rotation otherwise.
  */
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -32,6 +33,7 @@ import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Toggle } from '../../ui/widgets/controls';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
+import { compareOrders } from './commute';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 const RADIUS = 1.5;
@@ -254,6 +256,18 @@ mountSlide((context) => {
       setAxis(2, values.lon1, values.lat1);
     },
   );
+  const halfTurns = button(
+    () => ({ pt: 'Meias-voltas em x e em y', en: 'Half turns about x and y' }),
+    // The case where the orders give opposite quaternions: i j = k = −j i.
+    () => {
+      values.th1 = values.th2 = Math.PI;
+      for (const slider of angleSliders) slider.set(Math.PI);
+      points[0]?.set(0, 0);
+      setAxis(1, 0, 0, false);
+      points[1]?.set(deg(90), 0);
+      setAxis(2, deg(90), 0);
+    },
+  );
   const ghost = new Toggle(
     { pt: 'Mostrar a outra ordem (transparente)', en: 'Show the other order (faint)' },
     values.ghost,
@@ -343,6 +357,11 @@ mountSlide((context) => {
     const describe = (q: Float64Array) => {
       const axis = new Float64Array(3);
       const angleValue = axisAngleFromQuat(axis, q);
+      // A half turn about a is one about −a: both signs of q, rounded either side of q₀ = 0, name
+      // the axis whose first clear component is positive, so that q and −q read alike.
+      if (Math.PI - angleValue < 1e-9 && (axis.find((c) => Math.abs(c) > 1e-9) ?? 1) < 0) {
+        for (let i = 0; i < 3; i++) axis[i] = -(axis[i] as number);
+      }
       return t(
         { pt: '{q}: {angle} em torno de {axis}', en: '{q}: {angle} about {axis}' },
         { q: formatQuaternion(q, 4), angle: formatAngle(angleValue), axis: formatVector(axis) },
@@ -361,21 +380,30 @@ mountSlide((context) => {
       line.textContent = describe(order === '21' ? q21 : q12);
       line.classList.toggle('chosen', chosen);
     }
-    const apart = rotationAngleBetween(q21, q12);
-    const same = apart < 1e-9;
-    verdict.classList.toggle('same', same);
-    verdict.textContent = same
-      ? t({
-          pt: 'q₂q₁ = q₁q₂: nesta escolha a ordem não importa (eixos iguais, ou um dos giros é nulo).',
-          en: 'q₂q₁ = q₁q₂: here the order does not matter (the same axis, or one turn is none).',
-        })
-      : t(
-          {
-            pt: 'q₂q₁ ≠ q₁q₂: as duas ordens diferem por uma rotação de {angle}.',
-            en: 'q₂q₁ ≠ q₁q₂: the two orders differ by a rotation of {angle}.',
-          },
-          { angle: formatAngle(apart) },
-        );
+    const comparison = compareOrders(q1, q2);
+    verdict.classList.toggle('same', comparison.kind !== 'different');
+    verdict.textContent = t(
+      comparison.kind === 'equal'
+        ? comparison.reason === 'same-axis'
+          ? {
+              pt: 'q₂q₁ = q₁q₂: nesta escolha a ordem não importa. Os eixos estão na mesma reta (a₂ = ±a₁): as partes vetoriais são paralelas, v₁ × v₂ = 0.',
+              en: 'q₂q₁ = q₁q₂: here the order does not matter. The axes lie on one line (a₂ = ±a₁): the vector parts are parallel, v₁ × v₂ = 0.',
+            }
+          : {
+              pt: 'q₂q₁ = q₁q₂: nesta escolha a ordem não importa. Um dos giros é nulo (0° ou 360°, q = ±1), e ±1 comuta com qualquer quatérnio.',
+              en: 'q₂q₁ = q₁q₂: here the order does not matter. One of the turns is none (0° or 360°, q = ±1), and ±1 commutes with every quaternion.',
+            }
+        : comparison.kind === 'opposite'
+          ? {
+              pt: 'q₂q₁ = −q₁q₂: quatérnios opostos, a mesma rotação. São duas meias-voltas em torno de eixos perpendiculares: o avião não vê a ordem, o sinal do quatérnio vê.',
+              en: 'q₂q₁ = −q₁q₂: opposite quaternions, the same rotation. These are two half turns about perpendicular axes: the airplane does not see the order, the quaternion’s sign does.',
+            }
+          : {
+              pt: 'q₂q₁ ≠ ±q₁q₂: rotações diferentes; as duas ordens diferem por uma rotação de {angle}.',
+              en: 'q₂q₁ ≠ ±q₁q₂: different rotations; the two orders differ by a rotation of {angle}.',
+            },
+      { angle: formatAngle(rotationAngleBetween(q21, q12)) },
+    );
     swap.render();
     progress.refresh();
     context.announce(verdict.textContent);
@@ -383,7 +411,7 @@ mountSlide((context) => {
 
   context.controls.append(
     ...points.map((p) => p.element),
-    h('div', { className: 'button-row' }, swap.element, sameAxis.element),
+    h('div', { className: 'button-row' }, swap.element, sameAxis.element, halfTurns.element),
     h(
       'fieldset',
       {},
