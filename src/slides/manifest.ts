@@ -297,8 +297,8 @@ export const slides: readonly Slide[] = [
     part: 'quaternions',
     title: { pt: 'Quatérnio para eixo-ângulo', en: 'Quaternion to axis–angle' },
     summary: {
-      pt: 'θ = 2 acos q₀ perde a precisão perto de θ = 0 e o eixo vira 0/0; 2 atan2(|v|, q₀) não.',
-      en: 'θ = 2 acos q₀ loses precision near θ = 0 and its axis becomes 0/0; 2 atan2(|v|, q₀) does not.',
+      pt: 'θ = 2 acos q₀ perde a precisão perto de θ = 0, até dar θ = 0 e um eixo v/0 com v ≠ 0; 2 atan2(|v|, q₀) não.',
+      en: 'θ = 2 acos q₀ loses precision near θ = 0, down to θ = 0 and an axis v/0 with v ≠ 0; 2 atan2(|v|, q₀) does not.',
     },
   },
   {

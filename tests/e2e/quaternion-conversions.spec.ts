@@ -137,13 +137,20 @@ test.describe('quaternion-to-matrix', () => {
 });
 
 test.describe('quaternion-to-axis-angle', () => {
-  test('acos gives 0/0 at θ = 10⁻⁹ while atan2 recovers angle and axis', async ({ page }) => {
+  test('acos gives θ = 0 and an axis v/0 at θ = 10⁻⁹, v still holding θ/2, while atan2 recovers angle and axis', async ({
+    page,
+  }) => {
     const problems = watchConsole(page);
     await page.goto('./slides/quaternion-to-axis-angle/?lang=en&theta=1e-9');
-    await expect(page.locator('.by-acos td').nth(2)).toHaveText('undefined (0/0)');
+    // q₀ rounds to 1 but |v| = sin(θ/2) does not: the division is v/0, not 0/0.
+    await expect(page.locator('.by-acos td').nth(2)).toHaveText('infinite (v/0, with v ≠ 0)');
     await expect(page.locator('.by-atan2 td').first()).toHaveText('1.00·10⁻⁹ rad');
     await expect(page.locator('.by-atan2 td').nth(2)).toHaveText('(0.4800, 0.6000, 0.6400)');
-    await expect(page.locator('.recovery-verdict')).toHaveText(/gives no axis at all/);
+    await expect(page.locator('.recovery-verdict')).toHaveText(
+      'The lecture’s formula gives no axis at all here: q₀ rounded to 1, acos gave θ = 0 and the axis becomes v/0, yet v is not zero: |v| = 5.00·10⁻¹⁰, nearly θ/2. atan2 recovers both angle and axis.',
+    );
+    for (const readout of [page.locator('.demo-readouts'), page.locator('.recovery-table')])
+      await expect(readout).not.toContainText('0/0');
     await expect(page.locator('.plot canvas').first()).toBeVisible();
     await expect(page.locator('body')).not.toContainText(/NaN|Infinity/);
     expect(problems).toEqual([]);
@@ -168,5 +175,35 @@ test.describe('quaternion-to-axis-angle', () => {
       '1 − q₀ = 1.0000: with q₀ far from ±1, acos loses no digits.',
     );
     await expect(page).toHaveURL(/theta=3\.14159/);
+  });
+
+  test('the presets are named once, and again only when the preferences change', async ({
+    page,
+  }) => {
+    await page.goto('./slides/quaternion-to-axis-angle/?lang=en');
+    const presets = page.getByRole('button', { name: /^θ = / });
+    await expect(presets).toHaveText(['θ = 0.0100', 'θ = 1.00·10⁻⁴', 'θ = 1.00·10⁻⁸', 'θ = π']);
+    // Count what is written into the buttons while the reader moves the angle.
+    await presets.first().evaluate((button) => {
+      const row = button.parentElement as HTMLElement;
+      const counter = window as unknown as { presetWrites: number };
+      counter.presetWrites = 0;
+      new MutationObserver((records) => (counter.presetWrites += records.length)).observe(row, {
+        subtree: true,
+        childList: true,
+        characterData: true,
+      });
+    });
+    const decade = page.getByRole('slider', { name: /Small angles/ });
+    await decade.focus();
+    for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowLeft');
+    await presets.last().click();
+    await expect(page).toHaveURL(/theta=3\.14159/);
+    expect(
+      await page.evaluate(() => (window as unknown as { presetWrites: number }).presetWrites),
+    ).toBe(0);
+    // In Portuguese the names follow the decimal comma.
+    await page.getByRole('button', { name: 'PT', exact: true }).click();
+    await expect(presets.first()).toHaveText('θ = 0,0100');
   });
 });

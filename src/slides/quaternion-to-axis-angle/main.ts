@@ -2,8 +2,8 @@
  * Slide 26, "Quatérnio para eixo-ângulo": the axis and angle back from q, by the lecture's formula
  * θ = 2 acos q0, a = v / sin(θ/2), and by the robust one, θ = 2 atan2(|v|, q0), a = v / |v| (erratum
  * 5). The reader sets the angle down to 10⁻¹² rad, in double or single precision, and sees where
- * acos loses its digits (cos θ/2 is within rounding of 1) and where its axis becomes 0/0, while
- * atan2 keeps full precision. A plot shows the relative error of both over twelve decades of θ.
+ * acos loses its digits (cos θ/2 is within rounding of 1) and where it gives θ = 0 and so an axis
+ * v/0, while v still holds sin(θ/2) ≈ θ/2 and atan2 keeps full precision. A plot shows the relative error of both over twelve decades of θ.
  */
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -79,8 +79,8 @@ mountSlide((context) => {
   const stage = createStage(
     context.stage,
     {
-      pt: 'O avião girado por q; a seta escura é o eixo verdadeiro, a vermelha o eixo recuperado pela fórmula da aula (ausente quando ela dá 0/0).',
-      en: 'The airplane turned by q; the dark arrow is the true axis, the red one the axis recovered by the lecture’s formula (missing when it gives 0/0).',
+      pt: 'O avião girado por q; a seta escura é o eixo verdadeiro, a vermelha o eixo recuperado pela fórmula da aula (ausente quando ela divide por zero).',
+      en: 'The airplane turned by q; the dark arrow is the true axis, the red one the axis recovered by the lecture’s formula (missing when it divides by zero).',
     },
     {
       setup(gl) {
@@ -230,7 +230,9 @@ mountSlide((context) => {
     t(
       recovered.reason === 'acos-domain'
         ? { pt: 'indefinido (q₀ > 1)', en: 'undefined (q₀ > 1)' }
-        : { pt: 'indefinido (0/0)', en: 'undefined (0/0)' },
+        : recovered.reason === 'vector-over-zero'
+          ? { pt: 'infinito (v/0, com v ≠ 0)', en: 'infinite (v/0, with v ≠ 0)' }
+          : { pt: 'indefinido (0/0)', en: 'undefined (0/0)' },
     );
 
   function update(fromAngle = false, speak = true): void {
@@ -242,7 +244,6 @@ mountSlide((context) => {
       raised = false;
     }
     decade.set(Math.log10(values.theta) - LOG_MIN);
-    namePresets();
     const hidden = radiansToUnits(values.theta) < (getUnits() === 'deg' ? 0.05 : 0.0005);
     thetaNote.textContent = raised
       ? t({
@@ -314,23 +315,31 @@ mountSlide((context) => {
     const atanError =
       byAtan2.theta === null ? Infinity : relativeError(byAtan2.theta, values.theta);
     verdict.textContent =
-      byAcos.axis === null
-        ? t({
-            pt: 'A fórmula da aula não dá eixo nenhum aqui; atan2 recupera o ângulo e o eixo.',
-            en: 'The lecture’s formula gives no axis at all here; atan2 recovers both angle and axis.',
-          })
-        : acosError > 100 * Math.max(atanError, 1e-16)
-          ? t(
-              {
-                pt: 'acos perde precisão: erro relativo de {acos}, contra {atan2} com atan2.',
-                en: 'acos is losing precision: a relative error of {acos}, against {atan2} with atan2.',
-              },
-              { acos: scientific(acosError), atan2: scientific(atanError) },
-            )
-          : t({
-              pt: 'Com este ângulo as duas fórmulas concordam.',
-              en: 'At this angle both formulas agree.',
-            });
+      byAcos.reason === 'vector-over-zero'
+        ? t(
+            {
+              pt: 'A fórmula da aula não dá eixo nenhum aqui: q₀ arredondou para 1, o acos deu θ = 0 e o eixo vira v/0, mas v não é zero: |v| = {v}, quase θ/2. atan2 recupera o ângulo e o eixo.',
+              en: 'The lecture’s formula gives no axis at all here: q₀ rounded to 1, acos gave θ = 0 and the axis becomes v/0, yet v is not zero: |v| = {v}, nearly θ/2. atan2 recovers both angle and axis.',
+            },
+            { v: scientific(Math.hypot(q[0] as number, q[1] as number, q[2] as number)) },
+          )
+        : byAcos.axis === null
+          ? t({
+              pt: 'A fórmula da aula não dá eixo nenhum aqui; atan2 recupera o ângulo e o eixo.',
+              en: 'The lecture’s formula gives no axis at all here; atan2 recovers both angle and axis.',
+            })
+          : acosError > 100 * Math.max(atanError, 1e-16)
+            ? t(
+                {
+                  pt: 'acos perde precisão: erro relativo de {acos}, contra {atan2} com atan2.',
+                  en: 'acos is losing precision: a relative error of {acos}, against {atan2} with atan2.',
+                },
+                { acos: scientific(acosError), atan2: scientific(atanError) },
+              )
+            : t({
+                pt: 'Com este ângulo as duas fórmulas concordam.',
+                en: 'At this angle both formulas agree.',
+              });
     stage?.requestRender();
     if (speak) context.announce(verdict.textContent);
   }
@@ -395,8 +404,8 @@ mountSlide((context) => {
     heading({ pt: 'De volta ao eixo e ao ângulo', en: 'Back to axis and angle' }),
     paragraph(
       {
-        pt: 'No desenho, a seta escura é o eixo verdadeiro; a vermelha, mais grossa, é o eixo que a fórmula da aula recupera (some quando ela dá 0/0).',
-        en: 'In the picture, the dark arrow is the true axis; the red, thicker one is the axis the lecture’s formula recovers (gone when it gives 0/0).',
+        pt: 'No desenho, a seta escura é o eixo verdadeiro; a vermelha, mais grossa, é o eixo que a fórmula da aula recupera (some quando ela divide por zero).',
+        en: 'In the picture, the dark arrow is the true axis; the red, thicker one is the axis the lecture’s formula recovers (gone when it divides by zero).',
       },
       'readout-caption',
     ),
@@ -420,10 +429,15 @@ mountSlide((context) => {
       plotHost,
     ),
   );
+  namePresets();
   update();
   void refreshPlot();
-  // The readouts and the table follow the language and the units like the widgets do.
-  onPreferencesChange(() => update(true, false));
+  // The readouts, the table and the presets' names follow the language and the units like the
+  // widgets do.
+  onPreferencesChange(() => {
+    namePresets();
+    update(true, false);
+  });
 
   return {
     dispose() {

@@ -27,13 +27,15 @@ describe('axis and angle back from a quaternion (erratum 5)', () => {
     expect(atan).toBeLessThan(1e-15);
   });
 
-  it('below 10⁻⁸ cos(θ/2) rounds to 1: acos gives θ = 0 and a 0/0 axis; atan2 is exact', () => {
+  it('below 10⁻⁸ cos(θ/2) rounds to 1: acos gives θ = 0 and an axis v/0, with v ≠ 0; atan2 is exact', () => {
     const q = quatFromAxisAngleIn(AXIS, 1e-9, 'float64');
     expect(q[3]).toBe(1);
+    // The vector part still holds sin(θ/2) ≈ θ/2: the division is v/0, not 0/0.
+    expect(Math.hypot(q[0] as number, q[1] as number, q[2] as number)).toBeCloseTo(5e-10, 24);
     expect(axisAngleByAcos(q, 'float64')).toEqual({
       theta: 0,
       axis: null,
-      reason: 'zero-division',
+      reason: 'vector-over-zero',
     });
     const robust = axisAngleByAtan2(q, 'float64');
     expect(relativeError(robust.theta ?? NaN, 1e-9)).toBeLessThan(1e-15);
@@ -56,8 +58,18 @@ describe('axis and angle back from a quaternion (erratum 5)', () => {
     expect(axisAngleByAtan2(q, 'float64').theta).toBeCloseTo(2e-9, 20);
   });
 
-  it('the identity has any axis for atan2, and none for acos', () => {
+  it('the identity has any axis for atan2, and none for acos: only there is it 0/0', () => {
     expect(axisAngleByAtan2([0, 0, 0, 1], 'float64')).toEqual({ theta: 0, axis: [1, 0, 0] });
-    expect(axisAngleByAcos([0, 0, 0, 1], 'float64').axis).toBeNull();
+    expect(axisAngleByAcos([0, 0, 0, 1], 'float64')).toEqual({
+      theta: 0,
+      axis: null,
+      reason: 'zero-over-zero',
+    });
+  });
+
+  it('in single precision q0 already rounds to 1 at θ = 10⁻⁴: v/0 again, not 0/0', () => {
+    const q = quatFromAxisAngleIn(AXIS, 1e-4, 'float32');
+    expect(q[3]).toBe(1);
+    expect(axisAngleByAcos(q, 'float32').reason).toBe('vector-over-zero');
   });
 });
