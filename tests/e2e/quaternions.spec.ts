@@ -12,6 +12,7 @@ import {
   rotationAngleBetween,
 } from '../../src/math';
 import { watchConsole } from './console';
+import { distinctColours } from './pixels';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 const degrees = (radians: number) => `${((radians * 180) / Math.PI).toFixed(1)}°`;
@@ -147,6 +148,32 @@ test.describe('quaternions', () => {
     await first.fill('90');
     await first.press('Enter');
     await expect(page.locator('.demo-readouts')).toContainText('On the way');
+  });
+
+  test('once i × j is done, the arrow is on z, as for k alone', async ({ page }) => {
+    const problems = watchConsole(page);
+    await page.goto('./slides/quaternions/?row=1&col=k&lang=en');
+    // The canvas alone: the labels over it name the product, which differs.
+    await page.locator('.stage-labels').evaluate((labels) => (labels.style.visibility = 'hidden'));
+    const canvas = page.locator('.stage-canvas');
+    await expect.poll(() => distinctColours(page, canvas), { timeout: 60_000 }).toBeGreaterThan(12);
+    await expect(page.locator('.demo-readouts')).toContainText('180.0° about z (the arrow)');
+    const k = await canvas.screenshot();
+    // i j ends as k does: the same cube and, with both turns done, the same arrow (not x, the
+    // last turn's axis).
+    for (const name of ['i × j = k', 'j × i = −k']) {
+      await page.getByRole('button', { name }).click();
+      await expect(page.locator('.demo-readouts')).toContainText('180.0° about z (the arrow)');
+      await expect.poll(async () => (await canvas.screenshot()).equals(k)).toBe(true);
+    }
+    // Halfway through i's turn the arrow is on x: the picture is no longer k's.
+    await page.getByRole('button', { name: 'i × j = k' }).click();
+    const row = page.getByLabel('2nd, the row: i, half turn about x (degrees)');
+    await row.fill('90');
+    await row.press('Enter');
+    await expect(page.locator('.demo-readouts')).toContainText('On the way');
+    await expect.poll(async () => (await canvas.screenshot()).equals(k)).toBe(false);
+    expect(problems).toEqual([]);
   });
 });
 

@@ -110,20 +110,32 @@ mountSlide((context) => {
     hamilton(pose, secondTurn, firstTurn);
   };
   update();
-  /** The axis being turned about now: the row's once the column's turn is done. */
+  const product = () => unitProduct(indexOf(values.row), indexOf(values.col));
+  /** Whether each half turn the product makes has gone all the way. */
+  const bothDone = () =>
+    (values.row === '1' || values.second === Math.PI) &&
+    (values.col === '1' || values.first === Math.PI);
+  /**
+   * The axis drawn: the one being turned about now (the column's, then the row's) and, once both
+   * turns are done, the axis of the one half turn they add up to (k's z for i j), as the readout
+   * says; none when the product is ±1.
+   */
   const currentAxis = (): [number, number, number] | null => {
     const a = indexOf(values.row),
       b = indexOf(values.col);
-    if (b !== 0 && (values.first < Math.PI || a === 0)) return unitAxis(b);
+    if (bothDone()) {
+      const { unit } = product();
+      return unit === 0 ? null : unitAxis(unit);
+    }
+    if (b !== 0 && values.first < Math.PI) return unitAxis(b);
     return a === 0 ? null : unitAxis(a);
   };
 
-  const product = () => unitProduct(indexOf(values.row), indexOf(values.col));
   const models = createModelStage(
     context.stage,
     {
-      pt: 'Um cubo com faces marcadas, girado pelo produto escolhido na tabela: primeiro a meia-volta da coluna, depois a da linha. A seta mostra o eixo do giro.',
-      en: 'A cube with lettered faces, turned by the product chosen in the table: first the column’s half turn, then the row’s. The arrow shows the axis of the turn.',
+      pt: 'Um cubo com faces marcadas, girado pelo produto escolhido na tabela: primeiro a meia-volta da coluna, depois a da linha. A seta mostra o eixo do giro em curso e, com os dois feitos, o eixo da única meia-volta que eles somam.',
+      en: 'A cube with lettered faces, turned by the product chosen in the table: first the column’s half turn, then the row’s. The arrow shows the axis of the turn under way and, once both are done, the axis of the one half turn they add up to.',
     },
     [
       {
@@ -284,7 +296,7 @@ mountSlide((context) => {
     sliders[0]?.element.toggleAttribute('hidden', b === 0);
     sliders[1]?.element.toggleAttribute('hidden', a === 0);
     noTurn.hidden = a !== 0 && b !== 0;
-    const done = (a === 0 || values.second === Math.PI) && (b === 0 || values.first === Math.PI);
+    const done = bothDone();
     result.textContent = `${values.row} · ${values.col} = ${formatUnitProduct(product())}`;
     quaternion.set(pose);
     asRotation.textContent = done
@@ -319,8 +331,8 @@ mountSlide((context) => {
     const axis = AXIS_LETTER[p.unit];
     const half = formatAngle(Math.PI);
     return {
-      pt: `Como rotação: ${half} em torno de ${axis}, a mesma que ${UNIT_NAMES[p.unit]} sozinho.`,
-      en: `As a rotation: ${half} about ${axis}, the same as ${UNIT_NAMES[p.unit]} alone.`,
+      pt: `Como rotação: ${half} em torno de ${axis} (a seta), a mesma que ${UNIT_NAMES[p.unit]} sozinho.`,
+      en: `As a rotation: ${half} about ${axis} (the arrow), the same as ${UNIT_NAMES[p.unit]} alone.`,
     };
   }
 
