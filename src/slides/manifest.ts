@@ -324,8 +324,8 @@ export const slides: readonly Slide[] = [
     part: 'interpolation',
     title: { pt: 'Interpolação de quatérnios', en: 'Quaternion interpolation' },
     summary: {
-      pt: 'Dois arcos ligam duas orientações em S³, um de menos e outro de mais de 180°; com p · q < 0, troque q por −q.',
-      en: 'Two arcs join two orientations on S³, one under and one over 180°; when p · q < 0, use −q instead of q.',
+      pt: 'Dois arcos ligam duas orientações em S³, um de menos e outro de mais de 90°: giros de menos e de mais de 180°; com p · q < 0, troque q por −q.',
+      en: 'Two arcs join two orientations on S³, one under and one over 90°: turns under and over 180°; when p · q < 0, use −q instead of q.',
     },
   },
   {
