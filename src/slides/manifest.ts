@@ -297,8 +297,8 @@ export const slides: readonly Slide[] = [
     part: 'quaternions',
     title: { pt: 'Quatérnio para eixo-ângulo', en: 'Quaternion to axis–angle' },
     summary: {
-      pt: 'θ = 2 acos q₀ perde a precisão perto de θ = 0 e o eixo vira 0/0; 2 atan2(|v|, q₀) não.',
-      en: 'θ = 2 acos q₀ loses precision near θ = 0 and its axis becomes 0/0; 2 atan2(|v|, q₀) does not.',
+      pt: 'θ = 2 acos q₀ perde a precisão perto de θ = 0, até dar θ = 0 e um eixo v/0 com v ≠ 0; 2 atan2(|v|, q₀) não.',
+      en: 'θ = 2 acos q₀ loses precision near θ = 0, down to θ = 0 and an axis v/0 with v ≠ 0; 2 atan2(|v|, q₀) does not.',
     },
   },
   {
@@ -324,8 +324,8 @@ export const slides: readonly Slide[] = [
     part: 'interpolation',
     title: { pt: 'Interpolação de quatérnios', en: 'Quaternion interpolation' },
     summary: {
-      pt: 'Dois arcos ligam duas orientações em S³, um de menos e outro de mais de 180°; com p · q < 0, troque q por −q.',
-      en: 'Two arcs join two orientations on S³, one under and one over 180°; when p · q < 0, use −q instead of q.',
+      pt: 'Dois arcos ligam duas orientações em S³, um de menos e outro de mais de 90°: giros de menos e de mais de 180°; com p · q < 0, troque q por −q.',
+      en: 'Two arcs join two orientations on S³, one under and one over 90°: turns under and over 180°; when p · q < 0, use −q instead of q.',
     },
   },
   {

@@ -12,6 +12,7 @@ import {
   rotationAngleBetween,
 } from '../../src/math';
 import { watchConsole } from './console';
+import { distinctColours } from './pixels';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 const degrees = (radians: number) => `${((radians * 180) / Math.PI).toFixed(1)}°`;
@@ -147,6 +148,32 @@ test.describe('quaternions', () => {
     await first.fill('90');
     await first.press('Enter');
     await expect(page.locator('.demo-readouts')).toContainText('On the way');
+  });
+
+  test('once i × j is done, the arrow is on z, as for k alone', async ({ page }) => {
+    const problems = watchConsole(page);
+    await page.goto('./slides/quaternions/?row=1&col=k&lang=en');
+    // The canvas alone: the labels over it name the product, which differs.
+    await page.locator('.stage-labels').evaluate((labels) => (labels.style.visibility = 'hidden'));
+    const canvas = page.locator('.stage-canvas');
+    await expect.poll(() => distinctColours(page, canvas), { timeout: 60_000 }).toBeGreaterThan(12);
+    await expect(page.locator('.demo-readouts')).toContainText('180.0° about z (the arrow)');
+    const k = await canvas.screenshot();
+    // i j ends as k does: the same cube and, with both turns done, the same arrow (not x, the
+    // last turn's axis).
+    for (const name of ['i × j = k', 'j × i = −k']) {
+      await page.getByRole('button', { name }).click();
+      await expect(page.locator('.demo-readouts')).toContainText('180.0° about z (the arrow)');
+      await expect.poll(async () => (await canvas.screenshot()).equals(k)).toBe(true);
+    }
+    // Halfway through i's turn the arrow is on x: the picture is no longer k's.
+    await page.getByRole('button', { name: 'i × j = k' }).click();
+    const row = page.getByLabel('2nd, the row: i, half turn about x (degrees)');
+    await row.fill('90');
+    await row.press('Enter');
+    await expect(page.locator('.demo-readouts')).toContainText('On the way');
+    await expect.poll(async () => (await canvas.screenshot()).equals(k)).toBe(false);
+    expect(problems).toEqual([]);
   });
 });
 
@@ -337,13 +364,27 @@ test.describe('quaternion-rotation', () => {
     await swap.click();
     await expect(page).toHaveURL(/order=12/);
     await expect(chosen(page)).toContainText(scalarFirst(q12, 4));
-    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ ≠ q₁q₂');
+    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ ≠ ±q₁q₂: different rotations');
     // The same axis: both orders agree.
     await page.getByRole('button', { name: 'a₂ = a₁ (same axis)' }).click();
     const same = await chosen(page).innerText();
     await swap.click();
     await expect(chosen(page)).toHaveText(same);
-    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ = q₁q₂');
+    const verdict = page.locator('.order-verdict');
+    await expect(verdict).toContainText('q₂q₁ = q₁q₂');
+    await expect(verdict).toContainText('The axes lie on one line (a₂ = ±a₁)');
+    // Half turns about x and y: q₁q₂ = k, q₂q₁ = −k, opposite quaternions of one rotation.
+    await page.getByRole('button', { name: 'Half turns about x and y' }).click();
+    await expect(page).toHaveURL(/lang=en&th1=180&th2=180$/);
+    await expect(verdict).toHaveText(
+      'q₂q₁ = −q₁q₂: opposite quaternions, the same rotation. These are two half turns about perpendicular axes: the airplane does not see the order, the quaternion’s sign does.',
+    );
+    await expect(verdict).toHaveClass(/\bsame\b/);
+    const composite = page.locator('.composite');
+    await expect(composite).toHaveText([
+      '0.0000 + 0.0000i + 0.0000j − 1.0000k: 180.0° about (0.000, 0.000, 1.000)',
+      '0.0000 + 0.0000i + 0.0000j + 1.0000k: 180.0° about (0.000, 0.000, 1.000)',
+    ]);
     expect(problems).toEqual([]);
   });
 
@@ -355,6 +396,8 @@ test.describe('quaternion-rotation', () => {
     await expect(page.locator('.demo-readouts')).toContainText('q₁ = ⟨cos 180.0°, a₁ sin 180.0°⟩');
     const first = page.locator('.demo-readouts .quaternion-readout').first().locator('.value');
     await expect(first).toHaveText(['−1.0000', '0.0000', '0.0000', '0.0000']);
-    await expect(page.locator('.order-verdict')).toContainText('q₂q₁ = q₁q₂');
+    await expect(page.locator('.order-verdict')).toContainText(
+      'q₂q₁ = q₁q₂: here the order does not matter. One of the turns is none (0° or 360°, q = ±1)',
+    );
   });
 });
