@@ -47,6 +47,10 @@ describe('the slides say what the lecture says, rightly', () => {
     ['quaternion-interpolation', 'en', REPORT],
     ['multi-key-interpolation', 'pt', REPORT],
     ['multi-key-interpolation', 'en', REPORT],
+    ['lerp-slerp', 'pt', REPORT],
+    ['lerp-slerp', 'en', REPORT],
+    ['exercise', 'pt', REPORT],
+    ['exercise', 'en', REPORT],
     // Quaternions come in the same part as the complex numbers.
     ['complex-rotation', 'pt', 'o assunto dos próximos slides desta mesma parte'],
     ['complex-rotation', 'en', 'the subject of the next slides in this same part'],
