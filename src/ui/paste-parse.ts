@@ -1,16 +1,23 @@
 /**
  * The rotation converter's paste box: reads 3, 4, 9 or 16 numbers from whatever a student pastes —
  * JSON or numpy `[[1, 0, 0], …]` (also `array([...])`, `np.array`, `dtype=…`), Mathematica
- * `{{1, 0, 0}, …}`, MATLAB `1 0 0; 0 1 0; 0 0 1`, a browser's `Float32Array(4) [0, 0, 0, 1]`, or a
- * labelled quaternion `w: 1, x: 0, y: 0, z: 0` / `q0=1 q1=0 q2=0 q3=0`. Pure, never throws.
+ * `{{1, 0, 0}, …}`, MATLAB `1 0 0; 0 1 0; 0 0 1`, a browser's `Float32Array(4) [0, 0, 0, 1]`, a
+ * labelled quaternion `w: 1, x: 0, y: 0, z: 0` / `q0=1 q1=0 q2=0 q3=0` — and everything this site
+ * prints about a rotation, copied as it is, in either language: `q00,9513 q1−0,0449i …` (a
+ * quaternion readout), `0,500 + 1,000i − 2,000j + 0,250k`, `⟨0,5000; (0,2598; 0,3464; 0,7500)⟩`,
+ * `q = (0,694; …)`, `vec4(0,3317; …)`, a matrix one entry per line, `ZYX(90°; −30°; 45°)`,
+ * `α = 30,0°, β = …`, `Vetor de rotação θ a = (…) rad`. Pure, never throws.
  *
- * Separators: spaces, tabs, newlines, `,` `;` and brackets `[] {} ()`. Numbers: `1`, `-0.5`, `.5`,
- * `1.`, `1e-3`, and the typographic minus `−` (U+2212, as the lesson's formulas print it). Decimal
- * commas are read where they cannot be separators: numbers split by semicolons, as the lesson's
- * pt-BR readouts write them (`(0,694; −0,329; 0,537; −0,350)`), with no decimal point in the text
- * and at most one comma, between two digits, in each piece. Elsewhere `0,5` is the two numbers 0
- * and 5, and text that looks like it uses decimal commas is refused with a message saying so.
+ * Separators: white space (thin and no-break spaces too), `,` `;` and brackets `[] {} () ⟨⟩`.
+ * Numbers: `1`, `-0.5`, `.5`, `1.`, `1e-3`, `1,00·10⁻⁴`, the typographic minus `−` (U+2212), a sign
+ * standing alone before a number (`− 2,000j`), `°` after a number, `i` `j` `k` after a quaternion's
+ * components. Decimal commas are read where they cannot be separators: no decimal point in the
+ * text, no number with two commas (`1,0,0` is three numbers), every other comma followed by a
+ * space. A readout's decorations are skipped: a name and its `=` or `:` (`q =`, `slerp(p, q, t) =`),
+ * a remark in parentheses (`(para θ = …)`), words before the first number, and what follows a `:`
+ * after a number; a convention (`XYZ`, `zyx`) or "rotation vector" named there is reported.
  */
+import { isEulerSequence, type EulerSequence } from '../math/euler';
 import { determinant, orthogonalityError, ROTATION_TOLERANCE } from '../math/matrix';
 import type { Bilingual } from './bilingual';
 
@@ -44,14 +51,24 @@ export interface TokenPosition {
 export type PasteResult =
   | {
       readonly kind: 'euler-or-rotation-vector';
-      /** As written; if labelled x/y/z, in x, y, z order. */
+      /** As written; if labelled x/y/z (or α/β/γ), in x, y, z (α, β, γ) order. */
       readonly values: [number, number, number];
+      /** 'deg' when written with '°', 'rad' when with "rad"; else the reader's units. */
+      readonly units?: 'deg' | 'rad';
+      /** The convention the text names ("ZYX(90°; −30°; 45°)", "XYZ = …"). */
+      readonly sequence?: EulerSequence;
+      /**
+       * A rotation vector θ a (radians), not Euler angles: labelled x, y, z, or named so
+       * ("Vetor de rotação θ a = (…) rad").
+       */
+      readonly rotationVector?: true;
     }
   | {
       readonly kind: 'quaternion';
       /**
        * As written. Labelled in the order w x y z → 'wxyz'; x y z w → 'xyzw'; labelled in any other
-       * order → reordered to x, y, z, w and 'xyzw'. Unlabelled → 'ambiguous' (the caller's choice).
+       * order → reordered to x, y, z, w and 'xyzw'. Written q0 + q1 i + q2 j + q3 k or
+       * ⟨q0, (q1, q2, q3)⟩ → 'wxyz'; vec4(…) → 'xyzw'. Otherwise 'ambiguous' (the caller's choice).
        */
       readonly values: [number, number, number, number];
       readonly order: QuaternionOrder;
@@ -91,27 +108,17 @@ export type PasteResult =
 /* ---------------------------------------------------------------------------------------------- */
 /* Tokens                                                                                          */
 
-const SEPARATORS = new Set([
-  ' ',
-  '\t',
-  '\n',
-  '\r',
-  '\f',
-  '\v',
-  ',',
-  ';',
-  '[',
-  ']',
-  '{',
-  '}',
-  '(',
-  ')',
-]);
+const SEPARATORS = new Set([',', ';', '[', ']', '{', '}', '(', ')', '⟨', '⟩']);
 const LABEL_MARKS = new Set([':', '=']);
 const NUMBER = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
 const NON_FINITE = /^[+-]?(?:nan|inf|infinity)$/i;
 const TYPED_ARRAY = /^(?:float32array|float64array|array)$/;
 const LENGTH_AFTER_TYPED_ARRAY = /^\(\s*\d+\s*\)/;
+const SUPERSCRIPTS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** The site's scientific notation, "1,00·10⁻⁴" or "10⁻¹²" (format.ts's formatScientific). */
+const SCIENTIFIC = /^([+-]?)(?:(\d.*)[·×])?10([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)$/;
+/** A quaternion readout's component name glued to its value, as its innerText reads: "q1−0,0449i". */
+const GLUED_NAME = /^([pq])([0-3])(?=[+-]?[\d.])/i;
 
 /** Words that wrappers print around the numbers, skipped (compared in lower case). */
 const IGNORED = new Set([
@@ -130,9 +137,12 @@ const IGNORED = new Set([
   'np.float64',
   'quat',
   'quaternion',
+  'vec4',
+  'rad',
 ]);
 
 type Component = 'x' | 'y' | 'z' | 'w';
+/** α, β and γ, the Euler angles in their order (yaw-pitch-roll's "α = 30,0°, β = …"), as x, y, z. */
 const LABELS = new Map<string, Component>([
   ['x', 'x'],
   ['y', 'y'],
@@ -146,6 +156,15 @@ const LABELS = new Map<string, Component>([
   ['q1', 'x'],
   ['q2', 'y'],
   ['q3', 'z'],
+  ['α', 'x'],
+  ['β', 'y'],
+  ['γ', 'z'],
+]);
+/** The quaternion units of "0,500 + 1,000i − 2,000j + 0,250k". */
+const UNITS = new Map<string, Component>([
+  ['i', 'x'],
+  ['j', 'y'],
+  ['k', 'z'],
 ]);
 
 interface NumberToken {
@@ -154,16 +173,30 @@ interface NumberToken {
   /** Text between the previous number and this one, when nothing but separators lies there. */
   readonly gap: string | undefined;
   readonly label: Component | undefined;
+  /** The label as written ("w", "q0", "α"). */
+  readonly labelName: string | undefined;
+  /** i, j or k written after it. */
+  readonly unit: Component | undefined;
+  /** Written with '°'. */
+  readonly degrees: boolean;
 }
 
 interface Scan {
   readonly numbers: NumberToken[];
   readonly bad: { readonly position: TokenPosition; readonly nonFinite: boolean } | undefined;
   readonly labelError: Bilingual | undefined;
+  /** 'rad' was written. */
+  readonly radians: boolean;
 }
 
-function isSeparator(c: string): boolean {
-  return SEPARATORS.has(c) || LABEL_MARKS.has(c);
+/** What the labels and words around the numbers said (see `decorations`). */
+interface Hints {
+  sequence: EulerSequence | undefined;
+  rotationVector: boolean;
+}
+
+function isSpace(c: string): boolean {
+  return /\s/.test(c); // also the thin and no-break spaces the site prints
 }
 
 function positionOf(text: string, index: number, token: string): TokenPosition {
@@ -178,40 +211,229 @@ function positionOf(text: string, index: number, token: string): TokenPosition {
   return { text: token, index, line, column: index - lineStart + 1 };
 }
 
-function scan(text: string): Scan {
+/**
+ * Whether the text writes decimal commas, as the site's pt-BR readouts do ("0,9035 0,1830"): it has
+ * no decimal point, every comma either sits between two digits or is followed by a space, and no
+ * number holds two commas ("1,0,0" is three numbers).
+ */
+function usesDecimalCommas(text: string): boolean {
+  return (
+    /\d,\d/.test(text) &&
+    !/\d\.|\.\d/.test(text) &&
+    !/\d,\d+,\d/.test(text) &&
+    Array.from(text.matchAll(/,/g)).every(({ index }) => {
+      const next = text[index + 1] ?? ' ';
+      return isSpace(next) || (/\d/.test(text[index - 1] ?? '') && /\d/.test(next));
+    })
+  );
+}
+
+interface ReadNumber {
+  readonly text: string;
+  readonly label: Component | undefined;
+  readonly unit: Component | undefined;
+  readonly degrees: boolean;
+}
+
+/** A word as a number in one of the site's notations, or undefined (see the module comment). */
+function readNumber(word: string): ReadNumber | undefined {
+  let text = word.replace(/\u2212/g, '-').replace(',', '.');
+  let label: Component | undefined;
+  const glued = GLUED_NAME.exec(text);
+  if (glued) {
+    label = LABELS.get(`q${glued[2] ?? ''}`);
+    text = text.slice(glued[0].length);
+  }
+  const degrees = text.endsWith('°');
+  if (degrees) text = text.slice(0, -1);
+  const unit = /\d$/.test(text.slice(0, -1)) ? UNITS.get(text.slice(-1)) : undefined;
+  if (unit) text = text.slice(0, -1);
+  const scientific = SCIENTIFIC.exec(text);
+  if (scientific) {
+    const [, sign = '', mantissa = '1', superscripts = ''] = scientific;
+    const exponent = superscripts
+      .replace(/[⁰¹²³⁴⁵⁶⁷⁸⁹]/g, (d) => String(SUPERSCRIPTS.indexOf(d)))
+      .replace('⁻', '-')
+      .replace('⁺', '+');
+    text = `${sign}${mantissa}e${exponent}`;
+  }
+  return NUMBER.test(text) ? { text, label, unit, degrees } : undefined;
+}
+
+/** For each '(' the index of its ')' on the same line and back, -1 where there is none. */
+function pairedBrackets(text: string): Int32Array {
+  const partner = new Int32Array(text.length).fill(-1);
+  let open: number[] = [];
+  for (let i = 0; i < text.length; i++) {
+    const c = text[i];
+    if (c === '\n') open = [];
+    else if (c === '(') open.push(i);
+    else if (c === ')') {
+      const match = open.pop();
+      if (match !== undefined) {
+        partner[match] = i;
+        partner[i] = match;
+      }
+    }
+  }
+  return partner;
+}
+
+/** Where the word that ends at `end` starts (`end` if none does). */
+function wordBefore(chars: readonly string[], end: number): number {
+  let start = end;
+  while (start > 0 && !/[\s,;()[\]{}⟨⟩=:]/.test(chars[start - 1] as string)) start--;
+  return start;
+}
+
+function isLabelWord(word: string): boolean {
+  return LABELS.has(word.toLowerCase());
+}
+
+/**
+ * `text` with what a readout prints around its numbers blanked out (spaces, so positions stay
+ * those of the text): a name and its '=' or ':' ("q =", "slerp(p, q; 0,500) =", "Vetor de rotação
+ * θ a =", "Ângulos de Euler:"), a remark in parentheses ("(para θ = 1,00·10⁻⁴ rad)") and words
+ * before the first number ("convenção intrínseca ZYX("). Component labels (w:, x =, q0=, α =) stay,
+ * for the scanner. Notes a convention named there (XYZ, zyx) and a rotation vector ("θ a").
+ */
+function decorations(text: string): { masked: string; hints: Hints } {
+  const chars = text.split(''); // UTF-16 units, as the scanner indexes
+  const hints: Hints = { sequence: undefined, rotationVector: false };
+  const partner = pairedBrackets(text);
+  // Nothing is blanked twice: a name's walk back stops where the last blank ended.
+  let floor = 0;
+  const blank = (from: number, to: number) => {
+    const said = chars.slice(from, to).join('');
+    for (const word of said.split(/[^A-Za-z]+/)) if (isEulerSequence(word)) hints.sequence = word;
+    if (/rota(?:ção|tion)\s+vector|vetor\s+de\s+rota|θ\s*a\s*[=:]?\s*$/i.test(said))
+      hints.rotationVector = true;
+    for (let i = from; i < to; i++) if (chars[i] !== '\n') chars[i] = ' ';
+    floor = Math.max(floor, to);
+  };
+  // Remarks: "(" after a space or a line's start, then a word that is not a number or label.
+  for (const match of text.matchAll(/(?<=^|\s)\((?=\s*[^\s\d.+\-−(⟨[{])/gmu)) {
+    const word = /^\(\s*([^\s,;()=:]+)/.exec(text.slice(match.index))?.[1] ?? '';
+    if (isLabelWord(word) || readNumber(word)) continue;
+    const end = partner[match.index] ?? -1;
+    if (end > 0) blank(match.index, end + 1);
+  }
+  // Names before '=' or ':'; a ':' right after a number starts a remark, to the line's end
+  // ("0,5000 + 0,5000i + 0,5000j − 0,5000k: 120,0° em torno de (…)").
+  for (let mark = 0; mark < chars.length; mark++) {
+    if (!LABEL_MARKS.has(chars[mark] as string)) continue;
+    if (chars[mark] === ':' && readNumber(chars.slice(wordBefore(chars, mark), mark).join(''))) {
+      const end = chars.indexOf('\n', mark);
+      blank(mark, end < 0 ? chars.length : end);
+      continue;
+    }
+    let start = mark;
+    while (start > floor && chars[start - 1] === ' ') start--;
+    if (chars[start - 1] === ')') {
+      const open = partner[start - 1] ?? -1;
+      if (open < floor) continue;
+      start = open;
+    }
+    // The words before it back to a number, a separator that ends a value, or the line's start.
+    while (start > floor) {
+      const wordStart = Math.max(floor, wordBefore(chars, start));
+      const word = chars.slice(wordStart, start).join('');
+      if (word !== '' && readNumber(word)) break;
+      if (word === '' && chars[start - 1] !== ' ') break;
+      start = wordStart;
+      while (start > floor && chars[start - 1] === ' ') start--;
+    }
+    const name = chars.slice(start, mark).join('').trim();
+    if (name === '' || isLabelWord(name)) continue;
+    blank(start, mark + 1);
+  }
+  // Words before the first number.
+  const masked = chars.join('');
+  for (const match of masked.matchAll(/[^\s,;()[\]{}⟨⟩:=]+/g)) {
+    const word = match[0];
+    const lower = word.toLowerCase();
+    // Prose has no digits; a label, a wrapper's name or a sign starts what the scanner reads.
+    if (/\d/.test(word) || NON_FINITE.test(word) || IGNORED.has(lower) || LABELS.has(lower)) break;
+    if (/^[+\-\u2212]+$/.test(word)) break;
+    blank(match.index, match.index + word.length);
+  }
+  return { masked: chars.join(''), hints };
+}
+
+/**
+ * The numbers of `masked` (the text with its decorations blanked). Words are read from `original`
+ * at the same positions, so a message quotes what the reader typed.
+ */
+function scan(masked: string, original: string, decimalCommas: boolean): Scan {
   const numbers: NumberToken[] = [];
   let bad: Scan['bad'];
   let labelError: Bilingual | undefined;
+  let radians = false;
   let pendingLabel: { name: string; component: Component } | undefined;
+  let pendingSign: { negative: boolean; start: number; word: string } | undefined;
   let gapStart: number | undefined = 0; // undefined once a non-number word breaks the run
+  const separates = (i: number) => {
+    const c = masked[i] as string;
+    if (c === ',' && decimalCommas)
+      return !(/\d/.test(masked[i - 1] ?? '') && /\d/.test(masked[i + 1] ?? ''));
+    return isSpace(c) || SEPARATORS.has(c) || LABEL_MARKS.has(c);
+  };
   let i = 0;
-  while (i < text.length) {
-    if (isSeparator(text[i] as string)) {
+  while (i < masked.length) {
+    if (separates(i)) {
       i++;
       continue;
     }
     const start = i;
-    while (i < text.length && !isSeparator(text[i] as string)) i++;
-    const word = text.slice(start, i);
+    while (i < masked.length && !separates(i)) i++;
+    const word = original.slice(start, i);
     const normalized = word.replace(/\u2212/g, '-');
     const lower = normalized.toLowerCase();
-    if (NUMBER.test(normalized)) {
-      const value = Number(normalized);
+    const read = readNumber(word);
+    if (read) {
+      const value = Number(read.text) * (pendingSign?.negative ? -1 : 1);
+      pendingSign = undefined;
       if (!Number.isFinite(value)) {
-        bad ??= { position: positionOf(text, start, word), nonFinite: true };
+        bad ??= { position: positionOf(original, start, word), nonFinite: true };
       } else {
         const gap =
-          gapStart === undefined || numbers.length === 0 ? undefined : text.slice(gapStart, start);
-        numbers.push({ value: value + 0, text: normalized, gap, label: pendingLabel?.component });
+          gapStart === undefined || numbers.length === 0
+            ? undefined
+            : masked.slice(gapStart, start);
+        const label = read.label ?? pendingLabel?.component;
+        if (read.label && read.unit && read.label !== read.unit)
+          labelError ??= {
+            pt: `${shown(word)} tem dois nomes de componente diferentes.`,
+            en: `${shown(word)} names two different components.`,
+          };
+        numbers.push({
+          value: value + 0,
+          text: read.text,
+          gap,
+          label,
+          labelName: read.label ? word : pendingLabel?.name,
+          unit: read.unit,
+          degrees: read.degrees,
+        });
         pendingLabel = undefined;
       }
       gapStart = i;
       continue;
     }
+    if (pendingSign)
+      bad ??= {
+        position: positionOf(original, pendingSign.start, pendingSign.word),
+        nonFinite: false,
+      };
+    // A sign standing alone, as in "0,500 − 2,000j": it belongs to the next number.
+    if (normalized === '-' || normalized === '+') {
+      pendingSign = { negative: normalized === '-', start, word };
+      continue;
+    }
     gapStart = undefined;
     let j = i;
-    while (j < text.length && /\s/.test(text[j] as string)) j++;
-    const marked = LABEL_MARKS.has(text[j] ?? '');
+    while (j < masked.length && isSpace(masked[j] as string)) j++;
+    const marked = LABEL_MARKS.has(masked[j] ?? '');
     const component = LABELS.get(lower);
     if (component && marked) {
       if (pendingLabel)
@@ -223,20 +445,26 @@ function scan(text: string): Scan {
       continue;
     }
     if (IGNORED.has(lower)) {
+      if (lower === 'rad') radians = true;
       if (TYPED_ARRAY.test(lower)) {
-        const length = LENGTH_AFTER_TYPED_ARRAY.exec(text.slice(i));
+        const length = LENGTH_AFTER_TYPED_ARRAY.exec(masked.slice(i));
         if (length) i += length[0].length;
       }
       continue;
     }
-    bad ??= { position: positionOf(text, start, word), nonFinite: NON_FINITE.test(normalized) };
+    bad ??= { position: positionOf(original, start, word), nonFinite: NON_FINITE.test(normalized) };
   }
+  if (pendingSign)
+    bad ??= {
+      position: positionOf(original, pendingSign.start, pendingSign.word),
+      nonFinite: false,
+    };
   if (pendingLabel)
     labelError ??= {
       pt: `O rótulo "${pendingLabel.name}" não tem número depois dele.`,
       en: `The label "${pendingLabel.name}" has no number after it.`,
     };
-  return { numbers, bad, labelError };
+  return { numbers, bad, labelError, radians };
 }
 
 /* ---------------------------------------------------------------------------------------------- */
@@ -244,8 +472,8 @@ function scan(text: string): Scan {
 
 const EXPECTED = { pt: 'esperava 3, 4, 9 ou 16', en: 'expected 3, 4, 9 or 16' };
 const DECIMAL_COMMA_HINT: Bilingual = {
-  pt: ' Vírgula decimal não é aceita: escreva 0.5, não 0,5.',
-  en: ' Decimal commas are not supported: write 0.5, not 0,5.',
+  pt: ' Se as vírgulas são decimais (0,5), separe os números com espaços ou ponto e vírgula.',
+  en: ' If the commas are decimal commas (0,5), separate the numbers with spaces or semicolons.',
 };
 
 function error(message: Bilingual, found: number, token?: TokenPosition): PasteResult {
@@ -365,7 +593,7 @@ function byLabels(numbers: NumberToken[], order: readonly Component[]): number[]
   return out;
 }
 
-function labelled(numbers: NumberToken[]): PasteResult {
+function labelled(numbers: NumberToken[], hints: Hints, radians: boolean): PasteResult {
   const found = numbers.length;
   if (numbers.some((n) => n.label === undefined))
     return error(
@@ -388,7 +616,9 @@ function labelled(numbers: NumberToken[]): PasteResult {
     const xyz = byLabels(numbers, ['x', 'y', 'z']);
     if (xyz) {
       const [x = 0, y = 0, z = 0] = xyz;
-      return { kind: 'euler-or-rotation-vector', values: [x, y, z] };
+      // x, y, z name a vector's components; α, β, γ three Euler angles.
+      const greek = numbers.some((n) => n.labelName !== undefined && /[αβγ]/.test(n.labelName));
+      return euler([x, y, z], numbers, hints, radians, !greek);
     }
   }
   return error(
@@ -411,22 +641,10 @@ export function parseRotationText(text: string): PasteResult {
   }
 }
 
-/** `text` with its decimal commas made points, when it is written that way (module comment). */
-function withDecimalPoints(text: string): string {
-  if (!text.includes(';') || /\d\.|\.\d/.test(text)) return text;
-  const pieces = text.split(/[;\n]/);
-  const decimal = /(?<=\d),(?=\d)/g;
-  const commas = (piece: string) => piece.split(',').length - 1;
-  const decimalOnly = pieces.every(
-    (piece) => commas(piece) <= 1 && commas(piece) === (piece.match(decimal)?.length ?? 0),
-  );
-  return decimalOnly ? text.replace(decimal, '.') : text;
-}
-
-function parse(original: string): PasteResult {
-  // Same length: the positions in messages still point into what was pasted.
-  const text = withDecimalPoints(original);
-  const { numbers, bad, labelError } = scan(text);
+function parse(text: string): PasteResult {
+  const decimalCommas = usesDecimalCommas(text);
+  const { masked, hints } = decorations(text);
+  const { numbers, bad, labelError, radians } = scan(masked, text, decimalCommas);
   const found = numbers.length;
   if (bad) {
     const p = bad.position;
@@ -447,7 +665,7 @@ function parse(original: string): PasteResult {
   }
   if (labelError) return error(labelError, found);
 
-  // "0,5 0,5": a comma tight between two integers, and numbers on one line split only by spaces.
+  // "0,5 0,5,0": a comma tight between two integers, and numbers on one line split only by spaces.
   const tightComma = numbers.some(
     (n, k) =>
       n.gap === ',' && /^\d+$/.test(n.text) && /^[+-]?\d+$/.test(numbers[k - 1]?.text ?? ''),
@@ -456,21 +674,27 @@ function parse(original: string): PasteResult {
   if (tightComma && spacesOnly)
     return error(
       {
-        pt: 'Parece haver vírgulas decimais (como em 0,5), que não são aceitas: escreva 0.5. Se as vírgulas separam números, use só vírgulas ou ponha um espaço depois delas.',
-        en: 'This looks like it uses decimal commas (as in 0,5), which are not supported: write 0.5. If the commas separate numbers, use only commas or put a space after them.',
+        pt: 'Parece haver vírgulas decimais (como em 0,5) junto com vírgulas que separam números. Escreva 0,5 ou 0.5 e separe os números com espaços ou ponto e vírgula.',
+        en: 'This looks like it mixes decimal commas (as in 0,5) with commas that separate numbers. Write 0,5 or 0.5 and separate the numbers with spaces or semicolons.',
       },
       found,
     );
 
-  if (numbers.some((n) => n.label !== undefined)) return labelled(numbers);
+  if (numbers.some((n) => n.unit !== undefined)) return quaternionTerms(numbers);
+  if (numbers.some((n) => n.label !== undefined)) return labelled(numbers, hints, radians);
 
   const values = numbers.map((n) => n.value);
   const [a = 0, b = 0, c = 0, d = 0] = values;
   switch (found) {
     case 3:
-      return { kind: 'euler-or-rotation-vector', values: [a, b, c] };
+      return euler([a, b, c], numbers, hints, radians, false);
     case 4:
-      return { kind: 'quaternion', values: [a, b, c, d], order: 'ambiguous' };
+      return {
+        kind: 'quaternion',
+        values: [a, b, c, d],
+        // ⟨q0, (q1, q2, q3)⟩ is the lecture's, scalar first; vec4 is GLSL's, scalar last.
+        order: masked.includes('⟨') ? 'wxyz' : /\bvec4\b/i.test(masked) ? 'xyzw' : 'ambiguous',
+      };
     case 9:
       return { kind: 'matrix3', ...matrix3Info(values) };
     case 16:
@@ -478,4 +702,46 @@ function parse(original: string): PasteResult {
     default:
       return error(countMessage(found, tightComma), found);
   }
+}
+
+/** Three numbers, with what the text said about them: units, convention, a rotation vector. */
+function euler(
+  values: [number, number, number],
+  numbers: readonly NumberToken[],
+  hints: Hints,
+  radians: boolean,
+  labelledXyz: boolean,
+): PasteResult {
+  const degrees = numbers.some((n) => n.degrees);
+  const units = degrees ? 'deg' : radians ? 'rad' : undefined;
+  const vector = labelledXyz || hints.rotationVector;
+  return {
+    kind: 'euler-or-rotation-vector',
+    values,
+    ...(units ? { units } : {}),
+    ...(hints.sequence && !vector ? { sequence: hints.sequence } : {}),
+    ...(vector ? { rotationVector: true } : {}),
+  };
+}
+
+/** "q0 + q1 i + q2 j + q3 k": the number without a unit is the scalar. */
+function quaternionTerms(numbers: readonly NumberToken[]): PasteResult {
+  const components = numbers.map((n) => n.unit ?? n.label ?? 'w');
+  const value = (c: Component) => numbers[components.indexOf(c)]?.value ?? 0;
+  if (
+    numbers.length !== 4 ||
+    (['w', 'x', 'y', 'z'] as const).some((c) => components.filter((d) => d === c).length !== 1)
+  )
+    return error(
+      {
+        pt: 'Um quatérnio escrito como q0 + q1 i + q2 j + q3 k precisa de um número sem unidade e de um com i, um com j e um com k.',
+        en: 'A quaternion written as q0 + q1 i + q2 j + q3 k needs one number with no unit and one each with i, j and k.',
+      },
+      numbers.length,
+    );
+  return {
+    kind: 'quaternion',
+    values: [value('w'), value('x'), value('y'), value('z')],
+    order: 'wxyz',
+  };
 }

@@ -247,24 +247,28 @@ mountSlide((context) => {
       case 'euler-or-rotation-vector': {
         paste.removeAttribute('aria-invalid');
         const [a, b, c] = result.values as [number, number, number];
-        // Labelled x, y, z: a vector (the rotation vector θa, in radians), not three Euler angles.
-        if (/\b[xyz]\s*[:=]/i.test(paste.value)) {
+        // Labelled x, y, z or named so: a vector (the rotation vector θa, in radians), not three
+        // Euler angles.
+        if (result.rotationVector) {
           quatFromRotationVector(orientation, [a, b, c]);
           pasteMessage = {
-            pt: 'Li 3 números com rótulos x, y, z: um vetor de rotação θ a, em radianos.',
-            en: 'Read 3 numbers labelled x, y, z: a rotation vector θ a, in radians.',
+            pt: 'Li 3 números: um vetor de rotação θ a, em radianos.',
+            en: 'Read 3 numbers: a rotation vector θ a, in radians.',
           };
           commit(null);
           break;
         }
+        // In the units and convention the text names ("ZYX(90°; −30°; 45°)"), else the page's.
+        const units = result.units ?? getUnits();
+        const seq = result.sequence ?? values.seq;
         quatFromEuler(
           orientation,
-          [unitsToRadians(a), unitsToRadians(b), unitsToRadians(c)],
-          values.seq,
+          [unitsToRadians(a, units), unitsToRadians(b, units), unitsToRadians(c, units)],
+          seq,
         );
         pasteMessage = {
-          pt: `Li 3 números: ângulos de Euler na convenção ${values.seq}, em ${getUnits() === 'deg' ? 'graus' : 'radianos'}.`,
-          en: `Read 3 numbers: Euler angles in the ${values.seq} convention, in ${getUnits() === 'deg' ? 'degrees' : 'radians'}.`,
+          pt: `Li 3 números: ângulos de Euler na convenção ${seq}${result.sequence ? ' (a do texto)' : ''}, em ${units === 'deg' ? 'graus' : 'radianos'}.`,
+          en: `Read 3 numbers: Euler angles in the ${seq} convention${result.sequence ? ' (the text’s)' : ''}, in ${units === 'deg' ? 'degrees' : 'radians'}.`,
         };
         commit(null);
         break;

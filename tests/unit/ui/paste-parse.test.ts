@@ -99,6 +99,7 @@ describe('3 and 4 numbers', () => {
     expect(parseRotationText('z: 3, x: 1, y: 2')).toEqual({
       kind: 'euler-or-rotation-vector',
       values: [1, 2, 3],
+      rotationVector: true,
     });
   });
 
@@ -256,19 +257,30 @@ describe('errors', () => {
     }
   });
 
-  it('says that decimal commas are not supported', () => {
-    // "0,5 0,5" would otherwise be read as the quaternion 0, 5, 0, 5.
-    const r = expectKind(parseRotationText('0,5 0,5'), 'error');
-    expect(r.found).toBe(4);
-    expect(r.message.pt).toContain('vírgulas decimais');
-    expect(r.message.en).toContain('decimal commas');
+  it('reads decimal commas, and says so when commas could be either', () => {
+    // pt-BR readouts split by spaces or lines: "0,5 0,5" is two numbers, not 0, 5, 0, 5.
+    expect(
+      expectKind(parseRotationText('0,9035 0,1830 0,3415 0,1830'), 'quaternion').values,
+    ).toEqual([0.9035, 0.183, 0.3415, 0.183]);
+    expect(parseRotationText('0,5 0,5')).toMatchObject({ kind: 'error', found: 2 });
+    // Decimal commas beside commas that separate.
+    const mixed = expectKind(parseRotationText('0,5 0,5,0'), 'error');
+    expect(mixed.message.pt).toContain('vírgulas decimais');
+    expect(mixed.message.en).toContain('decimal commas');
     const count = expectKind(parseRotationText('0,5,0,25,0,125'), 'error');
     expect(count.message.en).toBe(
-      'Found 6 numbers; expected 3, 4, 9 or 16. Decimal commas are not supported: write 0.5, not 0,5.',
+      'Found 6 numbers; expected 3, 4, 9 or 16. If the commas are decimal commas (0,5), separate the numbers with spaces or semicolons.',
     );
     // Commas followed by spaces are separators, as are commas everywhere.
     expect(parseRotationText('0, 5, 0, 5').kind).toBe('quaternion');
     expect(parseRotationText('0,5,0,5').kind).toBe('quaternion');
+  });
+
+  it('quotes the word as the reader typed it, decimal comma and all', () => {
+    const r = expectKind(parseRotationText('0,5; 0,25x; 0,125'), 'error');
+    expect(r.token).toEqual({ text: '0,25x', index: 5, line: 1, column: 6 });
+    expect(r.message.pt).toMatch(/^Não entendi "0,25x" \(coluna 6\)\./);
+    expect(r.message.en).toMatch(/^Could not read "0,25x" \(column 6\)\./);
   });
 
   it('reads decimal commas where semicolons split the numbers, as the pt-BR readouts write them', () => {
