@@ -6,7 +6,8 @@
  * prints about a rotation, copied as it is, in either language: `q00,9513 q1−0,0449i …` (a
  * quaternion readout), `0,500 + 1,000i − 2,000j + 0,250k`, `⟨0,5000; (0,2598; 0,3464; 0,7500)⟩`,
  * `q = (0,694; …)`, `vec4(0,3317; …)`, a matrix one entry per line, `ZYX(90°; −30°; 45°)`,
- * `α = 30,0°, β = …`, `Vetor de rotação θ a = (…) rad`. Pure, never throws.
+ * `α = 30,0°, β = …`, `Vetor de rotação θ a = (…) rad`, an angle and an axis `120,0°, eixo a = (…)`.
+ * Pure, never throws.
  *
  * Separators: white space (thin and no-break spaces too), `,` `;` and brackets `[] {} () ⟨⟩`.
  * Numbers: `1`, `-0.5`, `.5`, `1.`, `1e-3`, `1,00·10⁻⁴`, the typographic minus `−` (U+2212), a sign
@@ -72,6 +73,14 @@ export type PasteResult =
        */
       readonly values: [number, number, number, number];
       readonly order: QuaternionOrder;
+    }
+  | {
+      readonly kind: 'axis-angle';
+      /** Written first, with '°' ('deg') or followed by "rad" ('rad'). */
+      readonly angle: number;
+      readonly units: 'deg' | 'rad';
+      /** As written (not normalized). */
+      readonly axis: [number, number, number];
     }
   | ({ readonly kind: 'matrix3' } & Matrix3Info)
   | {
@@ -179,6 +188,8 @@ interface NumberToken {
   readonly unit: Component | undefined;
   /** Written with '°'. */
   readonly degrees: boolean;
+  /** Followed by "rad". */
+  radians: boolean;
 }
 
 interface Scan {
@@ -414,6 +425,7 @@ function scan(masked: string, original: string, decimalCommas: boolean): Scan {
           labelName: read.label ? word : pendingLabel?.name,
           unit: read.unit,
           degrees: read.degrees,
+          radians: false,
         });
         pendingLabel = undefined;
       }
@@ -445,7 +457,11 @@ function scan(masked: string, original: string, decimalCommas: boolean): Scan {
       continue;
     }
     if (IGNORED.has(lower)) {
-      if (lower === 'rad') radians = true;
+      if (lower === 'rad') {
+        radians = true;
+        const last = numbers[numbers.length - 1];
+        if (last) last.radians = true;
+      }
       if (TYPED_ARRAY.test(lower)) {
         const length = LENGTH_AFTER_TYPED_ARRAY.exec(masked.slice(i));
         if (length) i += length[0].length;
@@ -689,6 +705,11 @@ function parse(text: string): PasteResult {
     case 3:
       return euler([a, b, c], numbers, hints, radians, false);
     case 4:
+      // "120,0°, eixo a = (0,300; 0,400; 0,866)" (or "2,094 rad, …"): an angle, then an axis.
+      if (numbers.filter((n, k) => (n.degrees || n.radians) === (k === 0)).length === 4) {
+        const units = numbers[0]?.degrees ? 'deg' : 'rad';
+        return { kind: 'axis-angle', angle: a, units, axis: [b, c, d] };
+      }
       return {
         kind: 'quaternion',
         values: [a, b, c, d],

@@ -76,6 +76,7 @@ const SLIDES: Record<string, Readout[]> = {
       index: 0,
       rotation: unit(0.2598, 0.3464, 0.75, 0.5),
     },
+    { selector: '.readout-line', containing: ' a = (', rotation: unit(0.2598, 0.3464, 0.75, 0.5) },
   ],
   hyperspheres: [
     {

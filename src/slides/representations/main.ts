@@ -273,6 +273,24 @@ mountSlide((context) => {
         commit(null);
         break;
       }
+      case 'axis-angle': {
+        if (!(Math.hypot(...result.axis) > 0)) {
+          paste.setAttribute('aria-invalid', 'true');
+          pasteMessage = {
+            pt: 'O eixo não pode ser o vetor nulo.',
+            en: 'The axis cannot be the zero vector.',
+          };
+          break;
+        }
+        paste.removeAttribute('aria-invalid');
+        quatFromAxisAngle(orientation, result.axis, unitsToRadians(result.angle, result.units));
+        pasteMessage = {
+          pt: `Li 4 números: um ângulo (em ${result.units === 'deg' ? 'graus' : 'radianos'}) e um eixo.`,
+          en: `Read 4 numbers: an angle (in ${result.units === 'deg' ? 'degrees' : 'radians'}) and an axis.`,
+        };
+        commit(null);
+        break;
+      }
       case 'quaternion': {
         paste.removeAttribute('aria-invalid');
         // What gl-matrix prints (a Float32Array or Float64Array) is always x, y, z, w.

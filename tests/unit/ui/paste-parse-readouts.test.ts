@@ -22,7 +22,7 @@ import {
   type EulerSequence,
 } from '../../../src/math/euler';
 import { reorthonormalize } from '../../../src/math/matrix';
-import { axisAngleFromQuat } from '../../../src/math/quat';
+import { axisAngleFromQuat, quatFromAxisAngle } from '../../../src/math/quat';
 import {
   formatAngle,
   formatNumber,
@@ -80,6 +80,10 @@ function pastedRotation(result: PasteResult, seq: EulerSequence, units: AngleUni
           result.sequence ?? seq,
         ),
       );
+    }
+    case 'axis-angle': {
+      const toRadians = result.units === 'deg' ? Math.PI / 180 : 1;
+      return Array.from(quatFromAxisAngle(out, result.axis, result.angle * toRadians));
     }
     case 'error':
       throw new Error(`refused: ${result.message.en}`);
@@ -239,6 +243,22 @@ describe.each(LANGUAGES)('in %s', (language) => {
       });
     }
     setUnits('deg');
+  });
+
+  it('an angle and an axis, "Ângulo aplicado: 120,0°, eixo a = (0,300; 0,400; 0,866)"', () => {
+    property((q) => {
+      const axis = new Float64Array(3);
+      const angle = axisAngleFromQuat(axis, q);
+      for (const units of ['deg', 'rad'] as const) {
+        const shown = `${formatAngle(angle, units)}, ${language === 'pt' ? 'eixo' : 'axis'} a = ${formatVector(axis, 3, language)}`;
+        // 0.05° (0.0005 rad) in the angle, 0.0005 in each axis component.
+        expectPastesBack(
+          `${language === 'pt' ? 'Ângulo aplicado' : 'Angle applied'}: ${shown}`,
+          q,
+          2e-3,
+        );
+      }
+    });
   });
 
   it('the rotation vector, "Vetor de rotação θ a = (0,3783; 0,7059; 0,3783) rad"', () => {

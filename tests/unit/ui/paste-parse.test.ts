@@ -387,7 +387,12 @@ describe('never throws', () => {
         ([xs, sep]) => {
           const r = parseRotationText(`[${xs.join(sep)}]`);
           expect(r.kind).not.toBe('error');
-          const read = r.kind === 'error' ? [] : 'values' in r ? r.values : r.rowMajor;
+          const read =
+            r.kind === 'error' || r.kind === 'axis-angle'
+              ? []
+              : 'values' in r
+                ? r.values
+                : r.rowMajor;
           expect(read).toEqual(xs.map((x) => x + 0));
         },
       ),
