@@ -74,6 +74,12 @@ test.describe('quaternion-product', () => {
     // The grouped sums end in the product's components.
     const sums = await page.locator('.regrouped-line strong').allInnerTexts();
     expect(sums).toEqual([pq[3], pq[0], pq[1], pq[2]].map((c) => fixed(c, 3)));
+    // qp written with each language's separators, as every other quaternion of the site.
+    const flips = page.locator('.readout-line').filter({ hasText: 'flips only the sign' });
+    await expect(flips).toContainText(`⟨${fixed(qp[3] as number, 3)}, (`);
+    await page.goto(page.url().replace('lang=en', 'lang=pt'));
+    const troca = page.locator('.readout-line').filter({ hasText: 'troca só o sinal' });
+    await expect(troca).toContainText(`⟨${fixed(qp[3] as number, 3).replace('.', ',')}; (`);
     expect(problems).toEqual([]);
   });
 

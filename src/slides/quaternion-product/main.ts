@@ -279,7 +279,7 @@ mountSlide((context) => {
       ),
       readoutLine(
         t({ pt: 'e qp troca só o sinal de p × q:', en: 'and qp flips only the sign of p × q:' }),
-        `⟨${formatNumber(p0 * q0 - dot, 3)}, ${formatVector([qp[0] as number, qp[1] as number, qp[2] as number])}⟩`,
+        `⟨${formatNumber(p0 * q0 - dot, 3)}${t({ pt: '; ', en: ', ' })}${formatVector([qp[0] as number, qp[1] as number, qp[2] as number])}⟩`,
       ),
     );
   }
