@@ -33,9 +33,17 @@ function fixedDecimal(magnitude: number, digits: number): string {
 }
 
 /**
+ * From here up a magnitude is written in scientific notation, "1,2·10⁶", its mantissa with the
+ * decimals asked (at most 6): a long run of digits is hard to read and would widen the page (1e308
+ * has 309). Grouped counts stay in full further, up to where their last digits are noise anyway.
+ */
+const SCIENTIFIC_FROM = 1e6;
+const SCIENTIFIC_GROUPED_FROM = 1e15;
+
+/**
  * A number with `digits` decimals in the language's notation, a hyphen-minus for negatives and, when
- * asked, groups of thousands: pt-BR "1.234,5", English "1,234.5". NaN and ±∞ are "—", and −0 is
- * "0" (Intl writes "-0").
+ * asked, groups of thousands: pt-BR "1.234,5", English "1,234.5"; large magnitudes in scientific
+ * notation (SCIENTIFIC_FROM). NaN and ±∞ are "—", and −0 is "0" (Intl writes "-0").
  */
 export function formatFixed(
   value: number,
@@ -44,8 +52,12 @@ export function formatFixed(
   grouping = false,
 ): string {
   if (!Number.isFinite(value)) return '—';
-  const [whole = '0', fraction] = fixedDecimal(Math.abs(value), digits).split('.');
   const [mark, group] = language === 'en' ? ['.', ','] : [',', '.'];
+  if (Math.abs(value) >= (grouping ? SCIENTIFIC_GROUPED_FROM : SCIENTIFIC_FROM)) {
+    const [mantissa = '0', exponent = '0'] = value.toExponential(Math.min(digits, 6)).split('e');
+    return `${mantissa.replace('.', mark)}·10${superscript(Number(exponent))}`;
+  }
+  const [whole = '0', fraction] = fixedDecimal(Math.abs(value), digits).split('.');
   const integer = grouping ? whole.replace(/\B(?=(\d{3})+$)/g, group) : whole;
   return `${value < 0 ? '-' : ''}${integer}${fraction === undefined ? '' : mark + fraction}`;
 }
@@ -112,14 +124,69 @@ export function formatAngle(
     : `${formatNumber(radians, 3, language)} rad`;
 }
 
-/** Reads a typed number in either notation ("0,5" or "0.5", "−1" with a true minus too). */
+/**
+ * Reads a typed number in either notation ("0,5" or "0.5", "−1" with a true minus too), in exponent
+ * notation ("1e-3") or as the site writes large and small numbers ("1,2·10⁶", "3.5×10^-4"). NaN when
+ * the text is not a number; ±Infinity when it is one too large for a double (1e400, 5000 digits).
+ */
 export function parseTypedNumber(text: string): number {
-  const cleaned = text
+  let cleaned = text
     .trim()
     .replace(/\u2212/g, '-')
     .replace(',', '.');
+  // "a·10ⁿ" → "aen": the exponent in superscript digits or after a caret.
+  const power = /^(.*?)\s*[·×*]\s*10(?:\^\s*([-+]?\d+)|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))$/.exec(cleaned);
+  if (power) {
+    const exponent =
+      power[2] ??
+      Array.from(power[3] ?? '', (c) =>
+        c === '⁻' ? '-' : c === '⁺' ? '+' : String(SUPERSCRIPT_DIGITS.indexOf(c)),
+      ).join('');
+    cleaned = `${power[1]}e${exponent}`;
+  }
   if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(cleaned)) return NaN;
   return Number(cleaned);
+}
+
+/**
+ * The largest angle a field takes, 1000 turns either way: beyond it a typed angle is refused as too
+ * large (1e308° would overflow to ∞ on the way to radians, and long before that the sine of a huge
+ * angle is rounding noise).
+ */
+export const ANGLE_LIMIT_RADIANS = 2000 * Math.PI;
+
+const PI_MULTIPLE =
+  /^([-+])?\s*(?:(\d+(?:\.\d*)?|\.\d+)\s*[*·×]?\s*)?(?:π|pi)\s*(?:[*·×]\s*(\d+(?:\.\d*)?|\.\d+)\s*)?(?:\/\s*(\d+(?:\.\d*)?|\.\d+))?$/i;
+
+/**
+ * Reads a typed angle in `units`, giving radians: a number (in those units), or a simple product or
+ * quotient of π, which is radians whatever the units: "π", "pi", "π/2", "3π/4", "-pi/6", "2*pi",
+ * "0,5π". NaN when the text is no angle; ±Infinity when it is beyond ANGLE_LIMIT_RADIANS.
+ */
+export function parseTypedAngle(text: string, units: AngleUnits = getUnits()): number {
+  const cleaned = text
+    .trim()
+    .replace(/\u2212/g, '-')
+    .replace(/(\d),(\d)/g, '$1.$2');
+  const multiple = PI_MULTIPLE.exec(cleaned);
+  let radians: number;
+  if (multiple) {
+    const [, sign, before = '1', after = '1', divisor = '1'] = multiple;
+    if (Number(divisor) === 0) return NaN;
+    radians =
+      ((sign === '-' ? -1 : 1) * Number(before) * Number(after) * Math.PI) / Number(divisor);
+  } else {
+    const typed = parseTypedNumber(text);
+    if (Number.isNaN(typed)) return NaN;
+    // Compared in the typed units: 1e308° would overflow to ∞ on the way to radians.
+    if (Math.abs(typed) > radiansToUnits(ANGLE_LIMIT_RADIANS, units) * (1 + 1e-12))
+      return typed < 0 ? -Infinity : Infinity;
+    radians = unitsToRadians(typed, units);
+  }
+  // With an ulp to spare, so that 360000° itself (2000π by way of degrees) is in.
+  if (Math.abs(radians) > ANGLE_LIMIT_RADIANS * (1 + 1e-12))
+    return radians < 0 ? -Infinity : Infinity;
+  return radians + 0;
 }
 
 /** Components in parentheses, separated so the decimal mark is not confused: "(0,5; 1)" or "(0.5, 1)". */

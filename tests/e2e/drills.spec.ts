@@ -386,3 +386,79 @@ test.describe('layout', () => {
     });
   }
 });
+
+/** Whether the page is wider than its window: a message that does not wrap scrolls it sideways. */
+const pageWidth = (page: Page) => page.evaluate(() => document.documentElement.scrollWidth);
+
+/** Types into a field and commits it, as a person does: Enter (a group also commits on leaving). */
+async function typeInto(page: Page, selector: string, text: string): Promise<void> {
+  const field = page.locator(selector);
+  await field.fill(text);
+  await field.press('Enter');
+}
+
+test.describe('typed input: a clear message where the person looks, the other values kept', () => {
+  test('representations: 1e308 and 5000 digits in a quaternion, a matrix and an Euler field', async ({
+    page,
+  }) => {
+    const problems = await watch(page);
+    await open(page, './slides/representations/?lang=en');
+    const euler = page.locator('.euler-fields input');
+    // A huge quaternion component: normalized, and |q| written in scientific notation.
+    await typeInto(page, '.quaternion-fields input >> nth=0', '1e308');
+    const quaternionNote = page.locator('.quaternion-fields .field-error');
+    await expect(quaternionNote).toHaveText('|q| was 1.0000·10³⁰⁸; it was normalized to 1.');
+    expect(await pageWidth(page)).toBe(1280);
+    // A huge matrix entry: not a rotation, and the message stays one short line.
+    await typeInto(page, '.matrix-fields input >> nth=0', '1e308');
+    const matrixError = page.locator('.matrix-fields .field-error');
+    await expect(matrixError).toContainText('Not a rotation');
+    await expect(matrixError).toContainText('det R = 1.0000·10³⁰⁸');
+    expect(await pageWidth(page)).toBe(1280);
+    // Whatever a message holds, it wraps rather than widens the page.
+    await expect(matrixError).toHaveCSS('overflow-wrap', 'anywhere');
+    // A number past what a double holds is too large, not "no number".
+    await typeInto(page, '.matrix-fields input >> nth=0', '9'.repeat(5000));
+    await expect(matrixError).toHaveText('That number is too large (beyond 10³⁰⁸).');
+    expect(await pageWidth(page)).toBe(1280);
+    // A huge Euler angle: refused with a message, the three angles as they were (none reset).
+    const shown = await euler.evaluateAll((inputs) =>
+      inputs.map((input) => (input as HTMLInputElement).value),
+    );
+    await typeInto(page, '.euler-fields input >> nth=1', '1e308');
+    await expect(page.locator('.euler-fields .field-error')).toHaveText(
+      'That angle is too large: at most a thousand turns (±360,000°).',
+    );
+    await expect(euler.nth(0)).toHaveValue(shown[0]!);
+    await expect(euler.nth(2)).toHaveValue(shown[2]!);
+    await expect(euler.nth(1)).toHaveAttribute('aria-invalid', 'true');
+    expect(await pageWidth(page)).toBe(1280);
+    expect(problems).toEqual([]);
+  });
+
+  test('rotations: a joint angle of 1e308 says it is too large; π/2 in radians is taken', async ({
+    page,
+  }) => {
+    const problems = await watch(page);
+    await open(page, './slides/rotations/?lang=en&j1=30');
+    const joint = page.locator('.angle-slider').first();
+    await typeInto(page, '.angle-slider >> nth=0 >> .angle-number', '1e308');
+    await expect(joint.locator('.field-error')).toHaveText(
+      'That angle is too large: at most a thousand turns (±360,000°).',
+    );
+    await expect(joint.locator('.angle-range')).toHaveValue('30');
+    // In radians the example is in radians, and π/2 is an angle.
+    await open(page, './slides/rotations/?lang=en&units=rad&j1=30');
+    await typeInto(page, '.angle-slider >> nth=0 >> .angle-number', 'π/2!');
+    await expect(joint.locator('.field-error')).toHaveText(
+      'Type an angle in radians, such as π/2, −π/6 or 1.2.',
+    );
+    await typeInto(page, '.angle-slider >> nth=0 >> .angle-number', 'π/2');
+    await expect(joint.locator('.field-error')).toBeEmpty();
+    await expect(joint.locator('.angle-number')).toHaveValue('1.571');
+    await typeInto(page, '.angle-slider >> nth=0 >> .angle-number', '-pi/6');
+    await expect(joint.locator('.angle-number')).toHaveValue('−0.524');
+    await expect(page).toHaveURL(/j1=-30(&|$)/);
+    expect(problems).toEqual([]);
+  });
+});

@@ -105,13 +105,9 @@ mountSlide((context) => {
     render();
   });
   const euler = new NumberFields(['α', 'β', 'γ'], 'euler-fields', () => {
-    const read = euler.read();
+    const read = euler.readAngles();
     if (!read) return;
-    quatFromEuler(
-      orientation,
-      read.map((v) => unitsToRadians(v)),
-      values.seq,
-    );
+    quatFromEuler(orientation, read, values.seq);
     commit(euler);
   });
   const lockNote = h('p', { className: 'lock-note', role: 'status' });
@@ -122,7 +118,7 @@ mountSlide((context) => {
   const angle = new NumberFields(['θ'], 'angle-field', () => commitAxisAngle());
   function commitAxisAngle(): void {
     const a = axis.read();
-    const theta = angle.read();
+    const theta = angle.readAngles();
     if (!a || !theta) return;
     if (Math.hypot(a[0] as number, a[1] as number, a[2] as number) === 0) {
       axis.fail(
@@ -131,7 +127,7 @@ mountSlide((context) => {
       );
       return;
     }
-    quatFromAxisAngle(orientation, a, unitsToRadians(theta[0] as number));
+    quatFromAxisAngle(orientation, a, theta[0] as number);
     commit(axis);
   }
 

@@ -7,12 +7,13 @@ import { h, uid } from '../dom';
 import {
   formatAngle,
   formatNumber,
-  parseTypedNumber,
+  parseTypedAngle,
   radiansToUnits,
   unitsToRadians,
 } from '../format';
 import { getUnits, onPreferencesChange } from '../preferences';
 import { t, type Bilingual } from '../strings';
+import { angleRefusal } from './typed-input';
 
 export interface AngleSliderOptions {
   readonly label: Bilingual;
@@ -32,7 +33,8 @@ export class AngleSlider {
   private readonly unitText: HTMLElement;
   private readonly error: HTMLElement;
   private value: number;
-  private errorMessage: { text: Bilingual; values: Record<string, string> } | null = null;
+  /** The message under the field, made when shown (it follows the language and the units). */
+  private errorMessage: (() => Bilingual) | null = null;
   private label: Bilingual;
   private readonly swatch: HTMLElement;
   private readonly unsubscribe: () => void;
@@ -63,6 +65,9 @@ export class AngleSlider {
       this.error,
     );
     this.range.addEventListener('input', () => {
+      // A message about typed text is stale once the slider moves.
+      this.errorMessage = null;
+      this.number.removeAttribute('aria-invalid');
       this.set(unitsToRadians(Number(this.range.value)), true);
     });
     // 'change' fires on Enter and on leaving the field: one commit per edit.
@@ -102,32 +107,23 @@ export class AngleSlider {
   }
 
   private commitTyped(): void {
-    const typed = parseTypedNumber(this.number.value);
-    if (!Number.isFinite(typed)) {
+    const radians = parseTypedAngle(this.number.value);
+    if (!Number.isFinite(radians)) {
+      // Refused (no angle, or beyond 1000 turns): the value stays, the text stays to be corrected.
       this.number.setAttribute('aria-invalid', 'true');
-      this.errorMessage = {
-        text: {
-          pt: 'Digite um número, como 45 ou −12,5.',
-          en: 'Type a number, such as 45 or −12.5.',
-        },
-        values: {},
-      };
+      this.errorMessage = () => angleRefusal(radians);
       this.render();
       return;
     }
-    const radians = unitsToRadians(typed);
     const min = this.options.minRadians,
       max = this.options.maxRadians;
     this.number.removeAttribute('aria-invalid');
     this.errorMessage =
       radians < min || radians > max
-        ? {
-            text: {
-              pt: 'Fora do intervalo: ajustado para {value}.',
-              en: 'Out of range: set to {value}.',
-            },
-            values: { value: '' },
-          }
+        ? () => ({
+            pt: `Fora do intervalo: ajustado para ${formatAngle(this.value, undefined, 'pt')}.`,
+            en: `Out of range: set to ${formatAngle(this.value, undefined, 'en')}.`,
+          })
         : null;
     this.set(radians, true);
     // Show what was taken (clamped, in canonical notation), even in the focused field.
@@ -151,14 +147,7 @@ export class AngleSlider {
       `${t(this.label)} (${degrees ? t('degrees') : t('radians')})`,
     );
     this.unitText.textContent = degrees ? '°' : 'rad';
-    // The message follows the language (and, for a clamp, shows the value taken in current units).
-    const message = this.errorMessage;
-    this.error.textContent = message
-      ? t(
-          message.text,
-          'value' in message.values ? { value: formatAngle(this.value) } : message.values,
-        )
-      : '';
+    this.error.textContent = this.errorMessage ? t(this.errorMessage()) : '';
   }
 }
 

@@ -9,13 +9,14 @@ import { h, uid } from '../dom';
 import {
   formatAngle,
   formatNumber,
+  parseTypedAngle,
   parseTypedNumber,
   radiansToUnits,
-  unitsToRadians,
 } from '../format';
 import { getUnits, onPreferencesChange } from '../preferences';
 import { t, type Bilingual } from '../strings';
 import { withSuperscripts } from './complex-readouts';
+import { angleRefusal, numberRefusal } from './typed-input';
 
 export interface PolarInput {
   readonly r: number;
@@ -188,7 +189,7 @@ export class ComplexFields {
     const row = this.polar;
     const values = this.read(row);
     if (!values) return;
-    const [typedR = 0, typedAngle = 0] = values;
+    const [typedR = 0, angle = 0] = values; // the angle in radians (read by parseTypedAngle)
     const fixed = this.options.fixedRadius?.() ?? null;
     const lengthName = this.options.polarNames?.[0] ?? 'r';
     if (fixed === null && typedR < 0) {
@@ -206,7 +207,6 @@ export class ComplexFields {
     const min = this.options.minRadius ?? 0,
       max = this.options.maxRadius;
     const r = fixed ?? Math.max(min, Math.min(max, typedR));
-    const angle = unitsToRadians(typedAngle);
     const note = this.options.onCommit(complexFromPolar(new Float64Array(2), r, angle) as Complex, {
       r,
       angle,
@@ -233,16 +233,25 @@ export class ComplexFields {
 
   /** The row's numbers, or null with the bad fields marked and a message. */
   private read(row: Row): number[] | null {
-    const values = row.inputs.map((input) => parseTypedNumber(input.value));
-    let ok = true;
+    // The polar row's second field is an angle, read (and refused) by the site's rule for angles.
+    const angleAt = row === this.polar ? 1 : -1;
+    const values = row.inputs.map((input, i) =>
+      i === angleAt ? parseTypedAngle(input.value) : parseTypedNumber(input.value),
+    );
     values.forEach((value, i) => {
-      const bad = !Number.isFinite(value);
-      if (bad) row.inputs[i]?.setAttribute('aria-invalid', 'true');
+      if (!Number.isFinite(value)) row.inputs[i]?.setAttribute('aria-invalid', 'true');
       else row.inputs[i]?.removeAttribute('aria-invalid');
-      if (bad) ok = false;
     });
-    if (!ok) this.say(row, NOT_A_NUMBER, 'error');
-    return ok ? values : null;
+    const bad = values.findIndex((value) => !Number.isFinite(value));
+    if (bad >= 0) {
+      const typed = values[bad] as number;
+      this.say(
+        row,
+        bad === angleAt ? angleRefusal(typed) : numberRefusal(typed, NOT_A_NUMBER),
+        'error',
+      );
+    }
+    return bad < 0 ? values : null;
   }
 
   private say(row: Row, text: Bilingual | null, kind: 'error' | 'note'): void {

@@ -3,9 +3,10 @@
  * commits as a whole: on Enter, or when focus leaves the group, and only if its text changed.
  */
 import { h, uid } from '../dom';
-import { formatNumber, parseTypedNumber } from '../format';
+import { formatNumber, parseTypedAngle, parseTypedNumber } from '../format';
 import { onPreferencesChange } from '../preferences';
 import { t, type Bilingual } from '../strings';
+import { angleRefusal, numberRefusal } from './typed-input';
 
 export class NumberFields {
   readonly element: HTMLElement;
@@ -62,25 +63,36 @@ export class NumberFields {
 
   /** The typed numbers, or null (and the bad fields marked) when one is not a number. */
   read(): number[] | null {
-    const values = this.inputs.map((input) => parseTypedNumber(input.value));
-    let ok = true;
+    return this.readWith(parseTypedNumber, (typed) =>
+      numberRefusal(typed, {
+        pt: 'Cada campo precisa de um número (como 0,5 ou −12).',
+        en: 'Each field needs a number (such as 0.5 or −12).',
+      }),
+    );
+  }
+
+  /**
+   * The typed angles in radians (in the reader's units, or multiples of π), or null (the bad fields
+   * marked, and the message of the site's one rule for angles) when one is no angle or too large.
+   */
+  readAngles(): number[] | null {
+    return this.readWith((text) => parseTypedAngle(text), angleRefusal);
+  }
+
+  private readWith(
+    parse: (text: string) => number,
+    refusal: (typed: number) => Bilingual,
+  ): number[] | null {
+    const values = this.inputs.map((input) => parse(input.value));
     values.forEach((value, i) => {
-      const bad = !Number.isFinite(value);
       // aria-invalid="" means false to assistive technology: write "true" or nothing.
-      if (bad) this.inputs[i]?.setAttribute('aria-invalid', 'true');
+      if (!Number.isFinite(value)) this.inputs[i]?.setAttribute('aria-invalid', 'true');
       else this.inputs[i]?.removeAttribute('aria-invalid');
-      if (bad) ok = false;
     });
     // A message about the text typed before is stale now; the caller may still refuse the values.
-    this.fail(
-      ok
-        ? null
-        : {
-            pt: 'Cada campo precisa de um número (como 0,5 ou −12).',
-            en: 'Each field needs a number (such as 0.5 or −12).',
-          },
-    );
-    return ok ? values : null;
+    const bad = values.find((value) => !Number.isFinite(value));
+    this.fail(bad === undefined ? null : refusal(bad));
+    return bad === undefined ? values : null;
   }
 
   /** Renames the fields (visible label and accessible name). */

@@ -83,7 +83,8 @@ export class NumberSlider {
 
   private commitTyped(): void {
     const typed = parseTypedNumber(this.number.value);
-    if (!Number.isFinite(typed)) {
+    // A number too large for a double (±∞) is out of range like any other, and clamped.
+    if (Number.isNaN(typed)) {
       this.number.setAttribute('aria-invalid', 'true');
       this.errorMessage = {
         pt: 'Digite um número, como 0,25.',
@@ -101,7 +102,7 @@ export class NumberSlider {
             en: `Outside ${formatNumber(min, this.options.digits, 'en')} to ${formatNumber(max, this.options.digits, 'en')}: clamped.`,
           }
         : null;
-    this.set(typed, true);
+    this.set(clamp(typed, min, max), true);
     this.number.value = formatNumber(this.current, this.options.digits);
   }
 
