@@ -7,8 +7,9 @@
  * - `parse` never throws and never returns NaN or ±Infinity. A missing, invalid or empty parameter
  *   gives the field's default; each problem is reported as a `Notice` with pt-BR and English text.
  * - A repeated key: the last occurrence wins, silently (the earlier ones are not even checked).
- * - The site-wide keys `lang`, `embed` and `units` (`RESERVED_KEYS`) are skipped silently; a schema
- *   may not define them.
+ * - The site-wide keys `lang`, `embed` and `units` (`RESERVED_KEYS`) are read by the shell, not by
+ *   a schema (which may not define them); `parse` only reports a value the shell does not know
+ *   (`lang=xx`), which the page ignores.
  * - Angles are radians in memory and degrees in the URL (whatever `units` says: that key only picks
  *   the units the page displays), written with at most 4 decimals. A hand-written value may carry a
  *   `deg`, `°` or `rad` suffix (`?alpha=1.5708rad`).
@@ -21,6 +22,7 @@
  */
 import { normalizeQuat } from '../math/quat';
 import type { Bilingual } from './bilingual';
+import { ANGLE_LIMIT_RADIANS, superscript } from './format';
 import { RESERVED_KEYS, type ReservedKey } from './reserved-keys';
 
 export type { Bilingual };
@@ -137,9 +139,14 @@ function decimalsOf(step: number): number {
   return Math.min(20, Math.max(0, fraction.length - Number(exponent)));
 }
 
-/** A number for a message, 6 significant digits; pt-BR with a decimal comma. */
+/**
+ * A number for a message, 6 significant digits; pt-BR with a decimal comma; where JavaScript writes
+ * an exponent (10²¹ and up, under 10⁻⁶) in the site's notation, "1.5·10³⁰⁸", not "1.5e+308".
+ */
 function show(x: number): Bilingual {
-  const en = Number.isFinite(x) ? String(Number(x.toPrecision(6)) + 0) : String(x);
+  let en = Number.isFinite(x) ? String(Number(x.toPrecision(6)) + 0) : String(x);
+  const [mantissa, exponent] = en.split('e');
+  if (exponent !== undefined) en = `${mantissa}·10${superscript(Number(exponent))}`;
   return { pt: en.replace('.', ','), en };
 }
 
@@ -175,6 +182,16 @@ function withRange(what: Bilingual, range: Bilingual | undefined): Bilingual {
 /* ---------------------------------------------------------------------------------------------- */
 /* Messages                                                                                        */
 
+/** "The value "x" of parameter "k" is not valid" (or "… is empty"), without a full stop. */
+function invalidHead(raw: string, key: string): Bilingual {
+  return raw.trim() === ''
+    ? { pt: `O parâmetro "${key}" está vazio`, en: `The parameter "${key}" is empty` }
+    : {
+        pt: `O valor ${quote(raw)} do parâmetro "${key}" não é válido`,
+        en: `The value ${quote(raw)} of parameter "${key}" is not valid`,
+      };
+}
+
 function invalid(
   raw: string,
   key: string,
@@ -182,13 +199,7 @@ function invalid(
   fallback: string,
   extra?: Bilingual,
 ): Decoded<never> {
-  const head: Bilingual =
-    raw.trim() === ''
-      ? { pt: `O parâmetro "${key}" está vazio`, en: `The parameter "${key}" is empty` }
-      : {
-          pt: `O valor ${quote(raw)} do parâmetro "${key}" não é válido`,
-          en: `The value ${quote(raw)} of parameter "${key}" is not valid`,
-        };
+  const head = invalidHead(raw, key);
   const hint =
     extra ??
     (DECIMAL_COMMA.test(raw.trim())
@@ -307,11 +318,11 @@ const ANGLE = /^(.*?)\s*(deg|°|rad)?$/i;
 
 /**
  * An angle: radians in memory (`default`, `min`, `max` in radians too), degrees in the URL with at
- * most 4 decimals. Unbounded unless min/max are given.
+ * most 4 decimals. Without min/max, within 1000 turns either way, as a typed angle (format.ts).
  */
 export function angle(options: { default: number; min?: number; max?: number }): Field<number> {
-  const min = options.min ?? -Infinity;
-  const max = options.max ?? Infinity;
+  const min = options.min ?? -ANGLE_LIMIT_RADIANS;
+  const max = options.max ?? ANGLE_LIMIT_RADIANS;
   checkBounds(min, max, 'angle');
   const valid = (x: unknown): x is number =>
     typeof x === 'number' && Number.isFinite(x) && x >= min && x <= max && Number.isFinite(x * DEG);
@@ -807,6 +818,50 @@ export function settle<T>(field: Field<T>, value: T): T {
 
 const RESERVED = new Set<string>(RESERVED_KEYS);
 
+/** The values the site-wide keys take (preferences.ts, public/boot.js, shell.ts), and their words. */
+const RESERVED_VALUES: Record<
+  ReservedKey,
+  { readonly values: readonly string[]; readonly expected: Bilingual; readonly kept: Bilingual }
+> = {
+  lang: {
+    values: ['pt', 'en'],
+    expected: { pt: 'pt (português) ou en (inglês)', en: 'pt (Portuguese) or en (English)' },
+    kept: {
+      pt: 'A página continua no idioma que já estava em uso.',
+      en: 'The page stays in the language it was in.',
+    },
+  },
+  units: {
+    values: ['deg', 'rad'],
+    expected: { pt: 'deg (graus) ou rad (radianos)', en: 'deg (degrees) or rad (radians)' },
+    kept: {
+      pt: 'Os ângulos continuam nas unidades que já estavam em uso.',
+      en: 'Angles stay in the units they were in.',
+    },
+  },
+  embed: {
+    values: ['1', '0'],
+    expected: { pt: '1 (embutida) ou 0', en: '1 (embedded) or 0' },
+    kept: { pt: 'A página abriu inteira.', en: 'The page opened in full.' },
+  },
+};
+
+/** A notice for a site-wide key whose value the site does not know, or null. */
+function reservedNotice(key: ReservedKey, raw: string): Notice | null {
+  const known = RESERVED_VALUES[key];
+  if (known.values.includes(raw)) return null;
+  const head = invalidHead(raw, key);
+  return {
+    key,
+    kind: 'invalid',
+    raw,
+    message: {
+      pt: `${head.pt}: esperava ${known.expected.pt}. ${known.kept.pt}`,
+      en: `${head.en}: expected ${known.expected.en}. ${known.kept.en}`,
+    },
+  };
+}
+
 /**
  * Percent-encodes for a query string, leaving commas and semicolons (the list separator) readable;
  * lone surrogates become U+FFFD.
@@ -864,7 +919,11 @@ export function defineState<const S extends Schema>(
         last.set(key, raw);
       }
       for (const [key, raw] of last) {
-        if (RESERVED.has(key)) continue;
+        if (RESERVED.has(key)) {
+          const notice = reservedNotice(key as ReservedKey, raw);
+          if (notice) notices.push(notice);
+          continue;
+        }
         const field = fieldOf(key);
         if (!field) {
           notices.push({ key, kind: 'unknown', raw, message: unknownMessage(key) });

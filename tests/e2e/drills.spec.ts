@@ -461,4 +461,16 @@ test.describe('typed input: a clear message where the person looks, the other va
     await expect(page).toHaveURL(/j1=-30(&|$)/);
     expect(problems).toEqual([]);
   });
+
+  test('?lang=xx gets the address notice, and the page stays in Portuguese', async ({ page }) => {
+    const problems = await watch(page);
+    await open(page, './slides/rotations/?lang=xx');
+    const notice = page.locator('.url-notice');
+    await expect(notice).toBeVisible();
+    await expect(notice).toContainText(
+      'O valor "xx" do parâmetro "lang" não é válido: esperava pt (português) ou en (inglês).',
+    );
+    await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
+    expect(problems).toEqual([]);
+  });
 });

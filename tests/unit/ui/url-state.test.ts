@@ -235,6 +235,28 @@ describe('parse', () => {
     });
   });
 
+  it('reports a site-wide key with a value the site does not know, as for any other key', () => {
+    const { values, notices } = state.parse('?lang=xx&units=grad&embed=yes&t=0.1');
+    expect(values.t).toBe(0.1);
+    expect(kinds(notices)).toEqual(['lang:invalid', 'units:invalid', 'embed:invalid']);
+    expect(notices[0]!.message).toEqual({
+      pt: 'O valor "xx" do parâmetro "lang" não é válido: esperava pt (português) ou en (inglês). A página continua no idioma que já estava em uso.',
+      en: 'The value "xx" of parameter "lang" is not valid: expected pt (Portuguese) or en (English). The page stays in the language it was in.',
+    });
+    expect(kinds(state.parse('lang=&units=rad&lang=pt&embed=0').notices)).toEqual([]);
+    expect(notices[1]!.message.en).toContain('expected deg (degrees) or rad (radians)');
+  });
+
+  it('keeps an angle without bounds within 1000 turns, and says so beyond', () => {
+    const { values, notices } = state.parse('spin=1e308');
+    expect(values.spin).toBe(2000 * Math.PI);
+    expect(kinds(notices)).toEqual(['spin:clamped']);
+    expect(notices[0]!.message.en).toContain('between -360000° and 360000°');
+    // A huge number in a message is written as the site writes it, not as "1e+308".
+    const quaternion = state.parse('q=1e308,0,0,1').notices[0]!.message;
+    expect(quaternion.en).toContain('(it had 1·10³⁰⁸)');
+  });
+
   it('does not mistake Object.prototype names for fields', () => {
     const { values, notices } = state.parse(
       'constructor=1&__proto__=2&toString=3&hasOwnProperty=4',
@@ -315,7 +337,7 @@ const vec = (limit: number) =>
   fc.tuple(scalar(-limit, limit), scalar(-limit, limit), scalar(-limit, limit));
 const valuesArb: fc.Arbitrary<Values<S>> = fc.record({
   alpha: scalar(-Math.PI, Math.PI),
-  spin: scalar(-1e4, 1e4),
+  spin: scalar(-6000, 6000), // within 1000 turns (2000π), the bound of an unbounded angle
   t: scalar(0, 1),
   speed: scalar(-10, 10),
   count: fc.integer({ min: 1, max: 12 }),
