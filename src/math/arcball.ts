@@ -5,7 +5,7 @@
  */
 import type { quat, ReadonlyQuat, ReadonlyVec3, vec3 } from 'gl-matrix';
 import { length2, length3 } from './internal';
-import { conjugate, hamilton, normalizeQuat, rotateVec3 } from './quat';
+import { conjugate, hamilton, normalizeQuat, quatFromMat3, rotateVec3 } from './quat';
 
 /**
  * The point of the unit ball under screen coordinates (x, y) in [−1, 1]² (x right, y up, the ball's
@@ -256,4 +256,21 @@ export function constraintArcPoint(out: vec3, axis: ReadonlyVec3, t: number): ve
   out[1] = c * uy + s * wy;
   out[2] = s * wz;
   return out;
+}
+
+/** The camera's rotation from view coordinates (x right, y up, z toward the viewer) to world. */
+export function viewToWorldOf(azimuth: number, elevation: number): Float64Array {
+  // lookAt with Z up: back = toward the eye, right = up × back, up' = back × right.
+  const back = [
+    Math.cos(elevation) * Math.cos(azimuth),
+    Math.cos(elevation) * Math.sin(azimuth),
+    Math.sin(elevation),
+  ];
+  const right = [-Math.sin(azimuth), Math.cos(azimuth), 0];
+  const up = [
+    (back[1] as number) * (right[2] as number) - (back[2] as number) * (right[1] as number),
+    (back[2] as number) * (right[0] as number) - (back[0] as number) * (right[2] as number),
+    (back[0] as number) * (right[1] as number) - (back[1] as number) * (right[0] as number),
+  ];
+  return quatFromMat3(new Float64Array(4), [...right, ...up, ...back]) as Float64Array;
 }

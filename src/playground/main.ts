@@ -1,18 +1,27 @@
 /**
  * The playground: the arcball of slide 23 at full size, on a page of its own, with the slide shell
  * around it (language and units switches, URL state, copy link, present mode). Its figure fills
- * the screen, so a refused file is also said over the figure (refusal-over-figure.ts).
+ * the screen, so a refused file is also said over the figure (refusal-over-figure.ts, loaded
+ * beside the page: it is needed at the first dropped file, not for the first frame).
  */
 import { createArcballDemo } from '../slides/arcball/demo';
 import { mountSlide } from '../ui/shell';
-import { showRefusalsOverFigure } from './refusal-over-figure';
 
 mountSlide((context) => {
   const demo = createArcballDemo(context, { page: 'playground' });
-  const refusals = showRefusalsOverFigure(context.stage);
+  let disposed = false;
+  let refusals: { dispose(): void } | null = null;
+  void import('./refusal-over-figure').then(
+    ({ showRefusalsOverFigure }) => {
+      if (!disposed) refusals = showRefusalsOverFigure(context.stage);
+    },
+    // Not loaded (offline before any visit): the status line under the figure still says it.
+    () => {},
+  );
   return {
     dispose() {
-      refusals.dispose();
+      disposed = true;
+      refusals?.dispose();
       demo.dispose();
     },
   };

@@ -21,7 +21,7 @@ import {
   nearestConstraintAxis,
   type ConstraintFrame,
 } from '../math/arcball';
-import { hamilton, conjugate, normalizeQuat, quatFromMat3 } from '../math/quat';
+import { hamilton, conjugate, normalizeQuat } from '../math/quat';
 import { quatFromAxisIndex, type AxisIndex } from '../math/euler';
 
 /** Which axes constrain a drag: none, or one of Shoemake's frames. */
@@ -80,23 +80,6 @@ export function modifierConstraint(event: {
   if (event.ctrlKey || event.metaKey) return 'body';
   if (event.altKey) return 'world';
   return null;
-}
-
-/** The camera's rotation from view coordinates (x right, y up, z toward the viewer) to world. */
-export function viewToWorldOf(azimuth: number, elevation: number): Float64Array {
-  // lookAt with Z up: back = toward the eye, right = up × back, up' = back × right.
-  const back = [
-    Math.cos(elevation) * Math.cos(azimuth),
-    Math.cos(elevation) * Math.sin(azimuth),
-    Math.sin(elevation),
-  ];
-  const right = [-Math.sin(azimuth), Math.cos(azimuth), 0];
-  const up = [
-    (back[1] as number) * (right[2] as number) - (back[2] as number) * (right[1] as number),
-    (back[2] as number) * (right[0] as number) - (back[0] as number) * (right[2] as number),
-    (back[0] as number) * (right[1] as number) - (back[1] as number) * (right[0] as number),
-  ];
-  return quatFromMat3(new Float64Array(4), [...right, ...up, ...back]) as Float64Array;
 }
 
 const DEG = Math.PI / 180;

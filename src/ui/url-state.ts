@@ -819,45 +819,30 @@ export function settle<T>(field: Field<T>, value: T): T {
 const RESERVED = new Set<string>(RESERVED_KEYS);
 
 /** The values the site-wide keys take (preferences.ts, public/boot.js, shell.ts), and their words. */
-const RESERVED_VALUES: Record<
-  ReservedKey,
-  { readonly values: readonly string[]; readonly expected: Bilingual; readonly kept: Bilingual }
-> = {
-  lang: {
-    values: ['pt', 'en'],
-    expected: { pt: 'pt (português) ou en (inglês)', en: 'pt (Portuguese) or en (English)' },
-    kept: {
-      pt: 'A página continua no idioma que já estava em uso.',
-      en: 'The page stays in the language it was in.',
-    },
-  },
-  units: {
-    values: ['deg', 'rad'],
-    expected: { pt: 'deg (graus) ou rad (radianos)', en: 'deg (degrees) or rad (radians)' },
-    kept: {
-      pt: 'Os ângulos continuam nas unidades que já estavam em uso.',
-      en: 'Angles stay in the units they were in.',
-    },
-  },
-  embed: {
-    values: ['1', '0'],
-    expected: { pt: '1 (embutida) ou 0', en: '1 (embedded) or 0' },
-    kept: { pt: 'A página abriu inteira.', en: 'The page opened in full.' },
-  },
+const RESERVED_VALUES: Record<ReservedKey, readonly [readonly string[], Bilingual]> = {
+  lang: [
+    ['pt', 'en'],
+    { pt: 'pt (português) ou en (inglês)', en: 'pt (Portuguese) or en (English)' },
+  ],
+  units: [
+    ['deg', 'rad'],
+    { pt: 'deg (graus) ou rad (radianos)', en: 'deg (degrees) or rad (radians)' },
+  ],
+  embed: [['1', '0'], { pt: '1 (embutida) ou 0', en: '1 (embedded) or 0' }],
 };
 
 /** A notice for a site-wide key whose value the site does not know, or null. */
 function reservedNotice(key: ReservedKey, raw: string): Notice | null {
-  const known = RESERVED_VALUES[key];
-  if (known.values.includes(raw)) return null;
+  const [values, expected] = RESERVED_VALUES[key];
+  if (values.includes(raw)) return null;
   const head = invalidHead(raw, key);
   return {
     key,
     kind: 'invalid',
     raw,
     message: {
-      pt: `${head.pt}: esperava ${known.expected.pt}. ${known.kept.pt}`,
-      en: `${head.en}: expected ${known.expected.en}. ${known.kept.en}`,
+      pt: `${head.pt}: esperava ${expected.pt}. A página o ignora.`,
+      en: `${head.en}: expected ${expected.en}. The page ignores it.`,
     },
   };
 }

@@ -134,12 +134,20 @@ test.describe('multi-key-interpolation', () => {
     await time.press('Enter');
     await expect(page.locator('.key-row').nth(2).locator('.field-error')).toContainText('Entre');
     await expect(joints(page).nth(1)).toHaveAttribute('data-time', '2.5');
+    // A number past a double's range is too large, as in every other field, not "no time".
+    await time.fill('1e400');
+    await time.press('Enter');
+    await expect(page.locator('.key-row').nth(2).locator('.field-error')).toContainText(
+      'grande demais',
+    );
+    await expect(joints(page).nth(1)).toHaveAttribute('data-time', '2.5');
   });
 
   test('dragging on the sphere turns the selected key', async ({ page }) => {
     await open(page, 'multi-key-interpolation');
     const canvas = page.locator('.stage-canvas');
     await expect(canvas).toHaveAttribute('data-ball-r', /^\d/);
+    await expect(canvas).toHaveAttribute('data-arcball', 'ready');
     const before = await page
       .locator('.joint-table tbody tr')
       .first()

@@ -27,13 +27,8 @@ import {
   isProperEuler,
   quatFromEuler,
 } from '../../math/euler';
-import {
-  ArcballControl,
-  FINE_KEY_STEP,
-  KEY_STEP,
-  viewToWorldOf,
-  type Ball,
-} from '../../ui/arcball-control';
+import { viewToWorldOf } from '../../math/arcball';
+import { ArcballControl, FINE_KEY_STEP, KEY_STEP, type Ball } from '../../ui/arcball-control';
 import { ArcballOverlay, axisName } from '../../ui/arcball-overlay';
 import { bindUrlState } from '../../ui/demo-state';
 import { h } from '../../ui/dom';

@@ -17,8 +17,9 @@ import { createAirplane, createTube, createWireSphere, type Color } from '../../
 import { MeshRenderer } from '../../gl/renderer';
 import { conjugate, rotateVec3 } from '../../math/quat';
 import { sampleQuatSpline, type QuatSpline, type SplineKind } from '../../math/interpolate';
-import { ArcballControl, viewToWorldOf, type Ball } from '../../ui/arcball-control';
-import { ArcballOverlay } from '../../ui/arcball-overlay';
+import { viewToWorldOf } from '../../math/arcball';
+import type { ArcballControl, Ball } from '../../ui/arcball-control';
+import type { ArcballOverlay } from '../../ui/arcball-overlay';
 import { bindUrlState } from '../../ui/demo-state';
 import { h, uid } from '../../ui/dom';
 import { formatAngle, formatNumber, formatQuaternion, parseTypedNumber } from '../../ui/format';
@@ -33,6 +34,7 @@ import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
 import { ParameterPlayer } from '../../ui/widgets/parameter-player';
 import { createPlot, type Plot } from '../../ui/widgets/plot';
+import { numberRefusal } from '../../ui/widgets/typed-input';
 import {
   addKey,
   angularSpeed,
@@ -133,7 +135,9 @@ mountSlide((context) => {
       i === 2 ? 1 : 0,
     ]),
   ) as [Float64Array, Float64Array, Float64Array];
-  const overlay = new ArcballOverlay();
+  // The arcball (its control and overlay) loads beside the page, not in its first script: it is
+  // needed at the first drag, not for the first frame.
+  let overlay: ArcballOverlay | null = null;
   let ball: Ball = { cx: 0, cy: 0, r: 1 };
 
   function uploadPaths(): void {
@@ -201,7 +205,7 @@ mountSlide((context) => {
           renderer.draw(plane, key.q, scaled(nose, GHOST_AT), GHOST_SCALE);
         }
         const view = control?.view();
-        if (view && stage)
+        if (view && stage && overlay)
           overlay.render({
             ball,
             width: stage.canvas.offsetWidth,
@@ -233,7 +237,6 @@ mountSlide((context) => {
   );
   const canvas = stage?.canvas;
   const frameElement = canvas?.parentElement;
-  frameElement?.append(overlay.element);
   frameElement?.classList.add('arcball-frame');
   if (canvas) canvas.setAttribute('role', 'application');
 
@@ -253,18 +256,31 @@ mountSlide((context) => {
     canvas.dataset.ballR = String(ball.r);
   }
 
-  const control = canvas
-    ? new ArcballControl({
-        element: canvas,
-        ball: () => ball,
-        viewToWorld: () => viewToWorld,
-        orientation: () => selected().q as unknown as ReadonlyQuat,
-        constraint: () => 'none',
-        onChange: (q, phase) => turnSelected(q, phase !== 'drag'),
-        onReset: () => turnSelected([0, 0, 0, 1], true),
-        onView: () => stage?.requestRender(),
-      })
-    : null;
+  let control: ArcballControl | null = null;
+  if (canvas)
+    void Promise.all([import('../../ui/arcball-control'), import('../../ui/arcball-overlay')]).then(
+      ([{ ArcballControl }, { ArcballOverlay }]) => {
+        if (disposed) return;
+        overlay = new ArcballOverlay();
+        frameElement?.append(overlay.element);
+        control = new ArcballControl({
+          element: canvas,
+          ball: () => ball,
+          viewToWorld: () => viewToWorld,
+          orientation: () => selected().q as unknown as ReadonlyQuat,
+          constraint: () => 'none',
+          onChange: (q, phase) => turnSelected(q, phase !== 'drag'),
+          onReset: () => turnSelected([0, 0, 0, 1], true),
+          onView: () => stage?.requestRender(),
+        });
+        canvas.dataset.arcball = 'ready';
+        stage?.requestRender();
+      },
+      // The chunk could not load (offline before any visit): the rest of the page works without it.
+      () => {
+        canvas.dataset.arcball = 'unavailable';
+      },
+    );
 
   const labels = (): StageLabel[] =>
     values.keys.map((key, i) => ({
@@ -437,10 +453,10 @@ mountSlide((context) => {
             pt: `Entre ${formatNumber(min, 2, 'pt')} e ${formatNumber(max, 2, 'pt')} s (os tempos crescem, com 0,1 s entre vizinhas).`,
             en: `Between ${formatNumber(min, 2, 'en')} and ${formatNumber(max, 2, 'en')} s (times increase, 0.1 s apart).`,
           }
-        : {
+        : numberRefusal(typed, {
             pt: 'Digite um tempo em segundos, como 1,5.',
             en: 'Type a time in seconds, such as 1.5.',
-          };
+          });
       row.time.setAttribute('aria-invalid', 'true');
       renderRows();
       return;

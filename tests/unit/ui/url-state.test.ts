@@ -240,8 +240,8 @@ describe('parse', () => {
     expect(values.t).toBe(0.1);
     expect(kinds(notices)).toEqual(['lang:invalid', 'units:invalid', 'embed:invalid']);
     expect(notices[0]!.message).toEqual({
-      pt: 'O valor "xx" do parâmetro "lang" não é válido: esperava pt (português) ou en (inglês). A página continua no idioma que já estava em uso.',
-      en: 'The value "xx" of parameter "lang" is not valid: expected pt (Portuguese) or en (English). The page stays in the language it was in.',
+      pt: 'O valor "xx" do parâmetro "lang" não é válido: esperava pt (português) ou en (inglês). A página o ignora.',
+      en: 'The value "xx" of parameter "lang" is not valid: expected pt (Portuguese) or en (English). The page ignores it.',
     });
     expect(kinds(state.parse('lang=&units=rad&lang=pt&embed=0').notices)).toEqual([]);
     expect(notices[1]!.message.en).toContain('expected deg (degrees) or rad (radians)');
