@@ -14,6 +14,11 @@
  * cases never meet.
  */
 import type { ReadonlyQuat } from 'gl-matrix';
+import { hamilton } from '../../math/quat';
+
+/** Scratch for the two products, allocated once. */
+const ab = new Float64Array(4);
+const ba = new Float64Array(4);
 
 export type OrderComparison =
   /** q₁q₂ = q₂q₁, because the axes lie on one line (a₂ = ±a₁) or a turn is null (q = ±1). */
@@ -28,27 +33,22 @@ export type OrderComparison =
  * test to `eps` (the products are unit, so an absolute tolerance is a relative one).
  */
 export function compareOrders(q1: ReadonlyQuat, q2: ReadonlyQuat, eps = 1e-9): OrderComparison {
-  const x1 = q1[0],
-    y1 = q1[1],
-    z1 = q1[2],
-    s1 = q1[3];
-  const x2 = q2[0],
-    y2 = q2[1],
-    z2 = q2[2],
-    s2 = q2[3];
-  // Half of q₁q₂ − q₂q₁: the cross product of the vector parts.
-  const cross = Math.hypot(y1 * z2 - z1 * y2, z1 * x2 - x1 * z2, x1 * y2 - y1 * x2);
-  if (cross <= eps) {
-    const nullTurn = Math.hypot(x1, y1, z1) <= eps || Math.hypot(x2, y2, z2) <= eps;
+  hamilton(ab, q1, q2);
+  hamilton(ba, q2, q1);
+  let difference = 0;
+  let sum = 0;
+  for (let i = 0; i < 4; i++) {
+    const a = ab[i] as number;
+    const b = ba[i] as number;
+    difference += (a - b) ** 2;
+    sum += (a + b) ** 2;
+  }
+  // Half of |q₁q₂ − q₂q₁| is |v₁ × v₂|; half of |q₁q₂ + q₂q₁| vanishes only for the opposite case.
+  if (Math.sqrt(difference) / 2 <= eps) {
+    const nullTurn =
+      Math.hypot(q1[0], q1[1], q1[2]) <= eps || Math.hypot(q2[0], q2[1], q2[2]) <= eps;
     return { kind: 'equal', reason: nullTurn ? 'null-turn' : 'same-axis' };
   }
-  // Half of q₁q₂ + q₂q₁.
-  const sum = Math.hypot(
-    s1 * s2 - (x1 * x2 + y1 * y2 + z1 * z2),
-    s1 * x2 + s2 * x1,
-    s1 * y2 + s2 * y1,
-    s1 * z2 + s2 * z1,
-  );
-  if (sum <= eps) return { kind: 'opposite', reason: 'perpendicular-half-turns' };
+  if (Math.sqrt(sum) / 2 <= eps) return { kind: 'opposite', reason: 'perpendicular-half-turns' };
   return { kind: 'different' };
 }
