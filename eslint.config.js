@@ -3,6 +3,12 @@ import js from '@eslint/js';
 import globals from 'globals';
 import tseslint from 'typescript-eslint';
 
+/** The math index re-exports every module; importing it ties them all to every page's chunk. */
+const MATH_INDEX = {
+  regex: '^(\\.\\./)+math$',
+  message: 'Import the module itself (../math/quat), so a page loads only what it uses.',
+};
+
 export default tseslint.config(
   {
     ignores: [
@@ -34,19 +40,6 @@ export default tseslint.config(
           (property) => ({ property, message: 'Build DOM with h() and textContent.' }),
         ),
       ],
-      // The math index re-exports every module; importing it ties them all to every page's chunk.
-      'no-restricted-imports': [
-        'error',
-        {
-          patterns: [
-            {
-              regex: '^(\\.\\./)+math$',
-              message:
-                'Import the module itself (../math/quat), so a page loads only what it uses.',
-            },
-          ],
-        },
-      ],
       'no-restricted-syntax': [
         'error',
         {
@@ -62,7 +55,7 @@ export default tseslint.config(
   },
   {
     // The service worker's template runs in a ServiceWorkerGlobalScope, not in a page.
-    files: ['build/service-worker.js'],
+    files: ['vite-plugins/service-worker.js'],
     languageOptions: { globals: { ...globals.serviceworker } },
   },
   {
@@ -70,6 +63,34 @@ export default tseslint.config(
     files: ['tests/**/*.ts'],
     rules: { '@typescript-eslint/no-non-null-assertion': 'off' },
   },
+  // The layers import only downward: math ← gl ← ui ← slides ← playground and the embed element.
+  ...[
+    ['src/math/**/*.ts', ['gl', 'ui', 'slides', 'playground', 'embed']],
+    ['src/gl/**/*.ts', ['ui', 'slides', 'playground', 'embed']],
+    ['src/ui/**/*.ts', ['slides', 'playground', 'embed']],
+    ['src/slides/**/*.ts', ['playground', 'embed']],
+    ['src/{playground,embed}/**/*.ts', []],
+  ].map(([files, above]) => ({
+    files: [files],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            MATH_INDEX,
+            ...(above.length === 0
+              ? []
+              : [
+                  {
+                    regex: `^(\\.\\.?/)+(${above.join('|')})/`,
+                    message: `A layer imports only from the layers below it (math ← gl ← ui ← slides); this reaches up into ${above.join(', ')}.`,
+                  },
+                ]),
+          ],
+        },
+      ],
+    },
+  })),
   {
     // The rotation math must not reach the page or WebGL: no DOM globals there.
     files: ['src/math/**/*.ts'],

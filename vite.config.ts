@@ -1,13 +1,12 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig, minifySync, type Plugin } from 'vite';
-import { contentSecurityPolicy } from './build/csp.ts';
-import { katexFontPreload } from './build/font-preload.ts';
-import { katexTrimmed, slideTextClasses } from './build/katex-css.ts';
-import { precacheServiceWorker } from './build/precache.ts';
-import { smallPreloadHelper } from './build/preload-helper.ts';
-import { slidePages } from './build/slide-pages.ts';
-import { slideText } from './build/slide-text.ts';
+import { contentSecurityPolicy } from './vite-plugins/csp.ts';
+import { katexFontPreload } from './vite-plugins/font-preload.ts';
+import { katexTrimmed, slideTextClasses } from './vite-plugins/katex-css.ts';
+import { precacheServiceWorker } from './vite-plugins/precache.ts';
+import { smallPreloadHelper } from './vite-plugins/preload-helper.ts';
+import { slidePages } from './vite-plugins/slide-pages.ts';
 import { slides } from './src/slides/manifest.ts';
 
 const root = import.meta.dirname;
@@ -73,7 +72,6 @@ export default defineConfig(({ mode }) => ({
   base: base(),
   plugins: [
     slidePages(root),
-    slideText(),
     trailingSlash(PAGES),
     katexTrimmed(() => slideTextClasses(root)),
     katexFontPreload(),

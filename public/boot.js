@@ -1,6 +1,6 @@
 // Runs before the page paints (a classic script, no module): picks the language, the embed layout
-// and present mode, so the page never flashes in the wrong one. Same rules as src/ui/preferences.ts
-// (the language) and mountPresentMode in src/ui/shell.ts (present mode, kept for the tab).
+// and present mode, so the page never flashes in the wrong one. Same rules as src/ui/shell/preferences.ts
+// (the language) and mountPresentMode in src/ui/shell/shell.ts (present mode, kept for the tab).
 (function () {
   var root = document.documentElement;
   var params = new URLSearchParams(location.search);
@@ -17,7 +17,7 @@
   if (embedded) root.classList.add('embed');
   try {
     // A teacher going through the slides in present mode: the next slide paints in it at once.
-    // Only on slide pages (build/slide.html marks them), where the module gives the ways out.
+    // Only on slide pages (vite-plugins/slide.html marks them), where the module gives the ways out.
     if (
       !embedded &&
       root.hasAttribute('data-slide') &&

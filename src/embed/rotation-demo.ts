@@ -8,7 +8,7 @@
  * `height` (CSS length before the demo reports its own; default 900px), and any of the slide's own
  * state keys as `data-*` attributes (e.g. `data-j1="45"`).
  */
-import { RESERVED_KEYS } from '../ui/reserved-keys';
+import { RESERVED_KEYS } from '../ui/shell/reserved-keys';
 
 const SLUG = /^[a-z0-9]+(-[a-z0-9]+)*$/;
 const RESERVED = new Set<string>(RESERVED_KEYS);

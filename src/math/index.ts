@@ -8,6 +8,7 @@
  * Float64Array or plain arrays for precision: gl-matrix's own `create()` gives Float32Array.
  * The one exception is `symbolic.ts`, which builds formulas for display and allocates freely.
  */
+export * from './angle';
 export * from './quat';
 export * from './euler';
 export * from './interpolate';

@@ -1,11 +1,11 @@
 /**
- * The playground: the arcball of slide 23 at full size, on a page of its own, with the slide shell
+ * The playground: the arcball slide's demo at full size, on a page of its own, with the slide shell
  * around it (language and units switches, URL state, copy link, present mode). Its figure fills
  * the screen, so a refused file is also said over the figure (refusal-over-figure.ts, loaded
  * beside the page: it is needed at the first dropped file, not for the first frame).
  */
 import { createArcballDemo } from '../slides/arcball/demo';
-import { mountSlide } from '../ui/shell';
+import { mountSlide } from '../ui/shell/shell';
 
 mountSlide((context) => {
   const demo = createArcballDemo(context, { page: 'playground' });

@@ -5,9 +5,9 @@
  * file is read. The status line stays the one live region (the screen reader hears it once); the
  * box repeats its words, in the language it is shown in.
  */
-import { h } from '../ui/dom';
-import { onPreferencesChange } from '../ui/preferences';
-import { t } from '../ui/strings';
+import { h } from '../ui/shell/dom';
+import { onPreferencesChange } from '../ui/shell/preferences';
+import { t } from '../ui/shell/strings';
 
 export function showRefusalsOverFigure(stage: HTMLElement): { dispose(): void } {
   const status = stage.querySelector<HTMLElement>('.obj-status');

@@ -7,7 +7,7 @@
  * titles come from `CURRICULUM.md`; the order of rows is the order of the lesson.
  */
 
-import type { Bilingual } from '../ui/bilingual';
+import type { Bilingual } from '../ui/shell/bilingual';
 
 export type { Bilingual };
 

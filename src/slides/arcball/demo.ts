@@ -1,11 +1,12 @@
 /**
- * The arcball demo, shared by slide 23 ("Quatérnios como rotações?") and the playground page: a
+ * The arcball demo, shared by the slide "Quatérnios como rotações?" and the playground page: a
  * model inside Shoemake's ball; dragging on the ball turns it by q = p1 p0*, freely or about one
  * axis of the camera's, the object's or the world's frame; the orientation read as a quaternion,
  * as axis–angle and as Euler angles in any of the 24 conventions (whose sliders are there to try,
  * and to feel why they are a poor way to turn things). The model is the lettered cube, the
  * airplane, or the student's own OBJ file.
  */
+import { degToRad } from '../../math/angle';
 import type { ReadonlyQuat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import {
@@ -28,23 +29,26 @@ import {
   quatFromEuler,
 } from '../../math/euler';
 import { viewToWorldOf } from '../../math/arcball';
-import { ArcballControl, FINE_KEY_STEP, KEY_STEP, type Ball } from '../../ui/arcball-control';
-import { ArcballOverlay, axisName } from '../../ui/arcball-overlay';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatCount, formatNumber } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import type { Demo, DemoContext } from '../../ui/shell';
-import { createStage } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { choice, defineState, quaternion, type QuatTuple } from '../../ui/url-state';
+import {
+  ArcballControl,
+  FINE_KEY_STEP,
+  KEY_STEP,
+  type Ball,
+} from '../../ui/pointer/arcball-control';
+import { ArcballOverlay, axisName } from '../../ui/pointer/arcball-overlay';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle, formatCount, formatNumber } from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import type { Demo, DemoContext } from '../../ui/shell/shell';
+import { createStage } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { choice, defineState, quaternion, type QuatTuple } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { conventionChoice } from '../../ui/widgets/controls';
 import { RadioButtons } from '../../ui/widgets/radio-buttons';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
-
-const deg = (d: number) => (d * Math.PI) / 180;
 
 const MODELS = ['cube', 'airplane', 'obj'] as const;
 type Model = (typeof MODELS)[number];
@@ -60,7 +64,12 @@ export const STATE = defineState({
 });
 
 /** The camera: fixed, looking down a little at the model, so the world's axes sit at a slant. */
-const CAMERA = { azimuth: deg(40), elevation: deg(20), distance: 8, target: [0, 0, 0] as const };
+const CAMERA = {
+  azimuth: degToRad(40),
+  elevation: degToRad(20),
+  distance: 8,
+  target: [0, 0, 0] as const,
+};
 /** lookAtPerspective's vertical field of view (the stage's). */
 const FIELD_OF_VIEW = Math.PI / 5;
 /** The ball's radius, as a fraction of half the view's smaller side. */

@@ -1,9 +1,9 @@
 /**
- * Slide 23, "Quatérnios como rotações?": Shoemake's arcball, a sphere around the object that the
+ * "Quatérnios como rotações?": Shoemake's arcball, a sphere around the object that the
  * reader drags to turn it (the demo itself is in demo.ts, shared with the playground page).
  */
 import 'katex/dist/katex.min.css';
-import { mountSlide } from '../../ui/shell';
+import { mountSlide } from '../../ui/shell/shell';
 import { createArcballDemo } from './demo';
 
 mountSlide((context) => createArcballDemo(context, { page: 'slide' }));

@@ -1,43 +1,47 @@
 /**
- * Slide 6, "Comutatividade": Rx(90°)Ry(90°) ≠ Ry(90°)Rx(90°). Two copies of one model side by side:
+ * "Comutatividade": Rx(90°)Ry(90°) ≠ Ry(90°)Rx(90°). Two copies of one model side by side:
  * A = P·Q turns by Q first, then by P; B = Q·P the other way round, each turn about the world's
  * axes, step by step. The readouts give both products (the true ones: the lecture printed Rx(90°)
  * and Ry(90°) as the results, erratum 2) and ‖A − B‖; the reader picks other axes and angles.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { quatFromSequence } from '../../math/sequence';
 import { type AxisIndex } from '../../math/euler';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { createModelStage, sideBySide } from '../../ui/turn-stage';
-import { onPreferencesChange } from '../../ui/preferences';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { createTurnStage, sideBySide } from '../../ui/scene/turn-stage';
+import { onPreferencesChange } from '../../ui/shell/preferences';
 import {
   currentTurn,
   MODEL_KINDS,
   modelChoice,
   presetRow,
-  progressPlayer,
+  savedStepPlayer,
   turnCue,
   turnWords,
-} from '../../ui/sequence-demo';
-import type { Sequence } from '../../ui/sequence-state';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, choice, defineState, number } from '../../ui/url-state';
+} from '../../ui/scene/sequence-demo';
+import type { Sequence } from '../../ui/demo/sequence-state';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { SequenceEditor } from '../../ui/widgets/sequence-editor';
-import { ComparisonReadout, productText, SequenceReadout } from '../../ui/widgets/sequence-readout';
+import {
+  ComparisonReadout,
+  sequenceProductText,
+  SequenceReadout,
+} from '../../ui/widgets/sequence-readout';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const AXES = ['x', 'y', 'z'] as const;
-const LIMIT = deg(360);
-const AZIMUTH = deg(32);
+const LIMIT = degToRad(360);
+const AZIMUTH = degToRad(32);
 
 const STATE = defineState({
   pAxis: choice(AXES, 'x'),
-  pAngle: angle({ default: deg(90), min: -LIMIT, max: LIMIT }),
+  pAngle: angle({ default: degToRad(90), min: -LIMIT, max: LIMIT }),
   qAxis: choice(AXES, 'y'),
-  qAngle: angle({ default: deg(90), min: -LIMIT, max: LIMIT }),
+  qAngle: angle({ default: degToRad(90), min: -LIMIT, max: LIMIT }),
   t: number({ min: 0, max: 2, default: 2, step: 0.01 }),
   model: choice(MODEL_KINDS, 'cube'),
 });
@@ -66,14 +70,14 @@ mountSlide((context) => {
   };
 
   const [left, right] = sideBySide(3.4, AZIMUTH);
-  const view = createModelStage(context.stage, {
+  const view = createTurnStage(context.stage, {
     label: {
       pt: 'Dois modelos iguais lado a lado: à esquerda A = P·Q, à direita B = Q·P, cada um girado passo a passo em torno dos eixos do mundo.',
       en: 'Two identical models side by side: A = P·Q on the left, B = Q·P on the right, each turned step by step about the world axes.',
     },
     positions: [left, right],
     model: values.model,
-    camera: { azimuth: AZIMUTH, elevation: deg(20), distance: 7.6, target: [0, 0, 0.2] },
+    camera: { azimuth: AZIMUTH, elevation: degToRad(20), distance: 7.6, target: [0, 0, 0.2] },
     reach: 1.25,
   });
 
@@ -155,8 +159,8 @@ mountSlide((context) => {
     const p = values.t;
     quatFromSequence(slotA.orientation, a, 'world', p);
     quatFromSequence(slotB.orientation, b, 'world', p);
-    slotA.title = `A = ${productText(a, 'world')}`;
-    slotB.title = `B = ${productText(b, 'world')}`;
+    slotA.title = `A = ${sequenceProductText(a, 'world')}`;
+    slotB.title = `B = ${sequenceProductText(b, 'world')}`;
     slotA.turning = turnCue(a, 'world', p);
     slotB.turning = turnCue(b, 'world', p);
     view.update();
@@ -197,15 +201,15 @@ mountSlide((context) => {
     render();
   }
 
-  const player = progressPlayer(url, 2, render);
+  const player = savedStepPlayer(url, 2, render);
 
   const preset = (pAxis: AxisIndex, pDegrees: number, qAxis: AxisIndex, qDegrees: number) => () => {
     player.set(2);
     values.t = 2;
     setFactors(
       [
-        { axis: pAxis, angleInRadians: deg(pDegrees) },
-        { axis: qAxis, angleInRadians: deg(qDegrees) },
+        { axis: pAxis, angleInRadians: degToRad(pDegrees) },
+        { axis: qAxis, angleInRadians: degToRad(qDegrees) },
       ],
       true,
     );

@@ -1,17 +1,17 @@
 /**
- * Slide 13, "Números complexos": ℂ = {a + bi}, the length |a + bi| = √(a² + b²), the sum (the
+ * "Números complexos": ℂ = {a + bi}, the length |a + bi| = √(a² + b²), the sum (the
  * parallelogram) and the product (ac − bd) + (ad + bc)i, with live numbers. The reader drags or
  * types z and w; the readouts already hint at the next slides: |zw| = |z||w| and the angles add.
  */
 import 'katex/dist/katex.min.css';
 import { complexAbs, complexAdd, complexArg, complexMultiply } from '../../math/complex';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle } from '../../ui/format';
-import { heading } from '../../ui/localized';
-import { mountSlide } from '../../ui/shell';
-import { t } from '../../ui/strings';
-import { boolean, complex, defineState } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle } from '../../ui/format/format';
+import { heading } from '../../ui/shell/localized';
+import { mountSlide } from '../../ui/shell/shell';
+import { t } from '../../ui/shell/strings';
+import { boolean, complex, defineState } from '../../ui/demo/url-state';
 import { Toggle } from '../../ui/widgets/controls';
 import { ComplexPlane, rgba, TONES } from '../../ui/widgets/complex-plane';
 import { exampleButtons, pointsZW, refreshCycle, TYPED_STEP } from '../../ui/widgets/complex-point';

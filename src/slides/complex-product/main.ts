@@ -1,18 +1,18 @@
 /**
- * Slide 15, "O produto de complexos": with z = r e^{iφ} and w = s e^{iθ}, zw = rs e^{i(φ+θ)}: to
+ * "O produto de complexos": with z = r e^{iφ} and w = s e^{iθ}, zw = rs e^{i(φ+θ)}: to
  * multiply, multiply the lengths and add the angles. The angles are drawn as arcs (the product's
  * arc is φ's arc followed by θ's), and the triangle 0, 1, z reappears at 0, w, zw, scaled by s and
  * turned by θ.
  */
 import 'katex/dist/katex.min.css';
 import { complexAbs, complexArg, complexMultiply } from '../../math/complex';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle } from '../../ui/format';
-import { heading } from '../../ui/localized';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { boolean, complex, defineState } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle } from '../../ui/format/format';
+import { heading } from '../../ui/shell/localized';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { boolean, complex, defineState } from '../../ui/demo/url-state';
 import { Toggle } from '../../ui/widgets/controls';
 import { ComplexPlane, rgba, TONES, type Complex } from '../../ui/widgets/complex-plane';
 import { exampleButtons, pointsZW, refreshCycle, TYPED_STEP } from '../../ui/widgets/complex-point';

@@ -1,10 +1,11 @@
 /**
- * Slide 16, "Rotação com números complexos": multiplying by c = e^{iθ} keeps lengths and turns the
+ * "Rotação com números complexos": multiplying by c = e^{iθ} keeps lengths and turns the
  * plane by θ. A letter F is turned on the GPU by the complex number itself: the vertex shader
  * (shaders/complex-rotate.vert) takes c as the `u_rotor` uniform and computes (x·a − y·b, x·b + y·a).
  * The reader sets c on the unit circle (or frees its length to see the scaling), and multiplies by
  * c again and again: the powers cⁿ.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import rotateSource from '../../../shaders/complex-rotate.vert?raw';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -17,13 +18,13 @@ import {
   complexPower,
 } from '../../math/complex';
 import { wrapAngle } from '../../math/euler';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
-import { heading } from '../../ui/localized';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, boolean, defineState, integer, number, settle } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle, formatNumber } from '../../ui/format/format';
+import { heading } from '../../ui/shell/localized';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, boolean, defineState, integer, number, settle } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { ComplexFields } from '../../ui/widgets/complex-fields';
 import {
@@ -47,7 +48,6 @@ import {
 } from '../../ui/widgets/complex-readouts';
 import { prefersReducedMotion, Toggle } from '../../ui/widgets/controls';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 /** Where the F stands before any turn: its lower-left corner, and its height. */
 export const F_CORNER: Complex = [0.3, 0.15];
 export const F_SIZE = 1;
@@ -67,7 +67,7 @@ const MAX_N = 36;
 const TWEEN_MS = 450;
 
 const STATE = defineState({
-  angle: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
+  angle: angle({ default: degToRad(30), min: -Math.PI, max: Math.PI }),
   free: boolean({ default: false }),
   r: number({ default: 1, min: MIN_R, max: MAX_R, step: 0.0001 }),
   n: integer({ default: 1, min: 0, max: MAX_N }),
@@ -105,7 +105,7 @@ mountSlide((context) => {
     move: (to, how) => {
       const a = complexArg(to);
       // Drags land on tenths of a degree (and hundredths of length); keys step from where c was.
-      setAngle(how === 'drag' ? deg(Math.round((a * 1800) / Math.PI) / 10) : a);
+      setAngle(how === 'drag' ? degToRad(Math.round((a * 1800) / Math.PI) / 10) : a);
       if (values.free) {
         const r = complexAbs(to);
         setLength(how === 'drag' ? Math.round(r * 100) / 100 : r);
@@ -166,7 +166,7 @@ mountSlide((context) => {
     },
     draw: ({ painter }) => {
       // The path of p through the powers: r^t e^{iθt} p for t from 0 to n (a circle when |c| = 1).
-      const steps = Math.max(8, Math.ceil(Math.abs(values.angle * shownPower) / deg(3)));
+      const steps = Math.max(8, Math.ceil(Math.abs(values.angle * shownPower) / degToRad(3)));
       const trail: Complex[] = [];
       for (let i = 0; i <= steps; i++) {
         const s = (shownPower * i) / steps;
@@ -301,14 +301,17 @@ mountSlide((context) => {
   const restart = button({ pt: 'Voltar a c¹', en: 'Back to c¹' }, 'restart-c', () => setPower(1));
   const powerNote = h('p', { className: 'power-note', 'aria-live': 'off' });
   const examples = exampleButtons({ pt: 'Exemplos de c:', en: 'Examples of c:' }, [
-    { label: () => `i = e^(i·${notableAngle(90, 'π/2')})`, apply: () => example(deg(90), 1, 1) },
+    {
+      label: () => `i = e^(i·${notableAngle(90, 'π/2')})`,
+      apply: () => example(degToRad(90), 1, 1),
+    },
     {
       label: () =>
         t({
           pt: `e^(i·${notableAngle(72, '2π/5')}): 5 passos dão a volta`,
           en: `e^(i·${notableAngle(72, '2π/5')}): 5 steps go round`,
         }),
-      apply: () => example(deg(72), 1, 5),
+      apply: () => example(degToRad(72), 1, 5),
     },
     {
       label: () =>
@@ -316,7 +319,7 @@ mountSlide((context) => {
           pt: `0,9 e^(i·${notableAngle(40, '2π/9')}): espiral`,
           en: `0.9 e^(i·${notableAngle(40, '2π/9')}): a spiral`,
         }),
-      apply: () => example(deg(40), 0.9, 8),
+      apply: () => example(degToRad(40), 0.9, 8),
     },
   ]);
   function example(radians: number, r: number, n: number): void {

@@ -1,40 +1,44 @@
 /**
- * Slide 7, "Equivalências": Ry(180°)Rx(180°) = Rz(180°). Two sequences of turns side by side, each
+ * "Equivalências": Ry(180°)Rx(180°) = Rz(180°). Two sequences of turns side by side, each
  * read about the world's axes or the body's, animated together so that both end at the same time;
  * their matrices, quaternions and ‖A − B‖ say whether they reach the same orientation.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { quatFromSequence, type AxisFrame } from '../../math/sequence';
 import { type AxisIndex } from '../../math/euler';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { heading, legend } from '../../ui/localized';
-import { createModelStage, sideBySide } from '../../ui/turn-stage';
-import { onPreferencesChange } from '../../ui/preferences';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { heading, legend } from '../../ui/shell/localized';
+import { createTurnStage, sideBySide } from '../../ui/scene/turn-stage';
+import { onPreferencesChange } from '../../ui/shell/preferences';
 import {
   currentTurn,
   MODEL_KINDS,
   modelChoice,
   presetRow,
-  progressPlayer,
+  savedStepPlayer,
   turnCue,
   turnWords,
-} from '../../ui/sequence-demo';
-import { rotationSequence, type Sequence } from '../../ui/sequence-state';
-import { mountSlide } from '../../ui/shell';
-import { t } from '../../ui/strings';
-import { choice, defineState, number } from '../../ui/url-state';
+} from '../../ui/scene/sequence-demo';
+import { rotationSequence, type Sequence } from '../../ui/demo/sequence-state';
+import { mountSlide } from '../../ui/shell/shell';
+import { t } from '../../ui/shell/strings';
+import { choice, defineState, number } from '../../ui/demo/url-state';
 import { FrameSwitch } from '../../ui/widgets/frame-switch';
 import { SequenceEditor } from '../../ui/widgets/sequence-editor';
-import { ComparisonReadout, productText, SequenceReadout } from '../../ui/widgets/sequence-readout';
+import {
+  ComparisonReadout,
+  sequenceProductText,
+  SequenceReadout,
+} from '../../ui/widgets/sequence-readout';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const MAX_DEGREES = 360;
 const ROWS = 3;
-const AZIMUTH = deg(32);
+const AZIMUTH = degToRad(32);
 const FRAMES = ['world', 'body'] as const;
 
-const turn = (axis: AxisIndex, degrees: number) => ({ axis, angleInRadians: deg(degrees) });
+const turn = (axis: AxisIndex, degrees: number) => ({ axis, angleInRadians: degToRad(degrees) });
 const x = (d: number) => turn(0, d);
 const y = (d: number) => turn(1, d);
 const z = (d: number) => turn(2, d);
@@ -56,14 +60,14 @@ mountSlide((context) => {
   const local = (steps: Sequence) => (Math.min(values.t, stepCount()) * steps.length) / stepCount();
 
   const [left, right] = sideBySide(3.4, AZIMUTH);
-  const view = createModelStage(context.stage, {
+  const view = createTurnStage(context.stage, {
     label: {
       pt: 'Dois modelos iguais lado a lado: à esquerda a sequência A, à direita a sequência B, girando ao mesmo tempo.',
       en: 'Two identical models side by side: sequence A on the left, sequence B on the right, turning at the same time.',
     },
     positions: [left, right],
     model: values.model,
-    camera: { azimuth: AZIMUTH, elevation: deg(20), distance: 7.6, target: [0, 0, 0.2] },
+    camera: { azimuth: AZIMUTH, elevation: degToRad(20), distance: 7.6, target: [0, 0, 0.2] },
     reach: 1.25,
   });
 
@@ -118,8 +122,8 @@ mountSlide((context) => {
     if (slotA && slotB) {
       quatFromSequence(slotA.orientation, A, fa, local(A));
       quatFromSequence(slotB.orientation, B, fb, local(B));
-      slotA.title = `A = ${productText(A, fa)}`;
-      slotB.title = `B = ${productText(B, fb)}`;
+      slotA.title = `A = ${sequenceProductText(A, fa)}`;
+      slotB.title = `B = ${sequenceProductText(B, fb)}`;
       slotA.turning = turnCue(A, fa, local(A));
       slotB.turning = turnCue(B, fb, local(B));
       view.update();
@@ -128,7 +132,7 @@ mountSlide((context) => {
   }
 
   values.t = Math.min(values.t, stepCount());
-  const player = progressPlayer(url, stepCount(), render);
+  const player = savedStepPlayer(url, stepCount(), render);
 
   // A sequence shown at its end stays at the end when a turn is added or taken away.
   let shownSteps = stepCount();
@@ -156,7 +160,7 @@ mountSlide((context) => {
       rows: ROWS,
       allowEmpty: true,
       steps: values[name],
-      maxRadians: deg(MAX_DEGREES),
+      maxRadians: degToRad(MAX_DEGREES),
       rowLabel: (i) => ({ pt: `${name}, ${i + 1}º giro`, en: `${name}, turn ${i + 1}` }),
       onChange: (steps) => {
         values[name] = steps;

@@ -1,19 +1,20 @@
 /**
- * Slide 14, "A fórmula de Euler": e^{iφ} = cos φ + i sin φ is the point of the unit circle at angle
+ * "A fórmula de Euler": e^{iφ} = cos φ + i sin φ is the point of the unit circle at angle
  * φ, with cos φ and sin φ as its shadows on the axes; scaled by r it is z = r e^{iφ}, the polar form
  * of any complex number. The reader turns φ (slider, drag on the circle, play) and drags z.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { complexAbs, complexArg, complexFromPolar } from '../../math/complex';
 import { wrapAngle } from '../../math/euler';
-import { snapComplex } from '../../ui/complex-text';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle } from '../../ui/format';
-import { heading } from '../../ui/localized';
-import { mountSlide } from '../../ui/shell';
-import { t } from '../../ui/strings';
-import { angle, defineState, number, settle } from '../../ui/url-state';
+import { snapComplex } from '../../ui/format/complex-text';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle } from '../../ui/format/format';
+import { heading } from '../../ui/shell/localized';
+import { mountSlide } from '../../ui/shell/shell';
+import { t } from '../../ui/shell/strings';
+import { angle, defineState, number, settle } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { ComplexFields } from '../../ui/widgets/complex-fields';
 import { ComplexPlane, rgba, TONES, type PlaneHandle } from '../../ui/widgets/complex-plane';
@@ -32,7 +33,6 @@ import {
 } from '../../ui/widgets/complex-readouts';
 import { PlayPause } from '../../ui/widgets/controls';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const MAX_R = 1.8;
 /** Degrees per second while playing. */
 const SPEED = 40;
@@ -40,7 +40,7 @@ const SPEED = 40;
 const NO_ANGLE = 0.02;
 
 const STATE = defineState({
-  phi: angle({ default: deg(40), min: -Math.PI, max: Math.PI }),
+  phi: angle({ default: degToRad(40), min: -Math.PI, max: Math.PI }),
   r: number({ default: 1.5, min: 0, max: MAX_R, step: 0.0001 }),
 });
 
@@ -70,7 +70,7 @@ mountSlide((context) => {
     move: (to, how) => {
       // Dragged to a tenth of a degree; a key turns by whole steps from where it was.
       const a = complexArg(to);
-      setAngle(how === 'drag' ? deg(Math.round((a * 1800) / Math.PI) / 10) : a);
+      setAngle(how === 'drag' ? degToRad(Math.round((a * 1800) / Math.PI) / 10) : a);
       changed();
     },
   };
@@ -83,7 +83,7 @@ mountSlide((context) => {
       const snapped = snapComplex(to, DRAG_STEP);
       const r = Math.min(MAX_R, complexAbs(snapped));
       values.r = settle(STATE.schema.r, Math.round(r * 100) / 100);
-      if (r > NO_ANGLE) setAngle(deg(Math.round((complexArg(snapped) * 1800) / Math.PI) / 10));
+      if (r > NO_ANGLE) setAngle(degToRad(Math.round((complexArg(snapped) * 1800) / Math.PI) / 10));
       changed();
     },
   };
@@ -152,7 +152,7 @@ mountSlide((context) => {
     const dt = last ? Math.min(0.1, (time - last) / 1000) : 0;
     last = time;
     // Not settled while playing (the URL is written when it stops).
-    values.phi = wrapAngle(values.phi + deg(SPEED) * dt);
+    values.phi = wrapAngle(values.phi + degToRad(SPEED) * dt);
     render(false);
     plane.requestRender();
     playing = requestAnimationFrame(step);
@@ -192,9 +192,9 @@ mountSlide((context) => {
     `φ = ${notableAngle(degrees, radians)}`;
   const examples = exampleButtons({ pt: 'Ângulos notáveis:', en: 'Notable angles:' }, [
     { label: notable(0, '0'), apply: () => at(0) },
-    { label: notable(90, 'π/2'), apply: () => at(deg(90)) },
+    { label: notable(90, 'π/2'), apply: () => at(degToRad(90)) },
     { label: notable(180, 'π'), apply: () => at(Math.PI) },
-    { label: notable(-90, '−π/2'), apply: () => at(deg(-90)) },
+    { label: notable(-90, '−π/2'), apply: () => at(degToRad(-90)) },
   ]);
   function at(radians: number): void {
     setAngle(radians);

@@ -1,9 +1,10 @@
 /**
- * Slide 11, "Ângulos de Euler e interpolação": two orientations A and B, and the paths between
+ * "Ângulos de Euler e interpolação": two orientations A and B, and the paths between
  * them when the three Euler angles are interpolated one by one, in several conventions at once,
  * traced by the airplane's nose on a sphere, beside slerp's. Each path's total turn and nose travel
  * are measured; slerp turns the least. Presets show a pair near gimbal lock and angles that wrap.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import type { quat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -25,15 +26,15 @@ import {
 import { MeshRenderer } from '../../gl/renderer';
 import { quatFromEuler, eulerFromQuat } from '../../math/euler';
 import { randomUnitQuat, seededRandom } from '../../math/random';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatNumber, formatTuple } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { getLanguage, onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { choice, defineState, number, subset } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle, formatNumber, formatTuple } from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { getLanguage, onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { choice, defineState, number, subset } from '../../ui/demo/url-state';
 import { Choice } from '../../ui/widgets/controls';
 import { ParameterPlayer } from '../../ui/widgets/parameter-player';
 import {
@@ -56,8 +57,6 @@ import {
   type EulerLerp,
   type OrientationPath,
 } from './paths';
-
-const deg = (d: number) => (d * Math.PI) / 180;
 
 /**
  * The sequences offered: the 6 Tait–Bryan orders and one of each pair of proper Euler orders (XZX,
@@ -111,36 +110,36 @@ interface Preset {
 const PRESETS: readonly Preset[] = [
   {
     label: { pt: 'Exemplo inicial', en: 'Starting example' },
-    a: [deg(-25), deg(35), deg(0)],
-    b: [deg(-95), deg(-10), deg(-125)],
+    a: [degToRad(-25), degToRad(35), degToRad(0)],
+    b: [degToRad(-95), degToRad(-10), degToRad(-125)],
   },
   {
     // The nose climbs to 70° (a negative pitch lifts it: +Y turns +X toward −Z). B is A pitched
     // about 40° further, over the top, which ZYX reads as half a turn of yaw and of roll.
     label: { pt: 'Perto do travamento', en: 'Near gimbal lock' },
-    a: [deg(20), deg(-70), deg(0)],
-    b: [deg(-150), deg(-70), deg(-170)],
+    a: [degToRad(20), degToRad(-70), degToRad(0)],
+    b: [degToRad(-150), degToRad(-70), degToRad(-170)],
     // From above: the paths run around the top of the sphere.
-    camera: { azimuth: deg(-58), elevation: deg(62) },
+    camera: { azimuth: degToRad(-58), elevation: degToRad(62) },
   },
   {
     label: { pt: 'Cruzando ±180°', en: 'Across ±180°' },
-    a: [deg(160), deg(10), deg(0)],
-    b: [deg(-150), deg(30), deg(20)],
+    a: [degToRad(160), degToRad(10), degToRad(0)],
+    b: [degToRad(-150), degToRad(30), degToRad(20)],
   },
   {
     label: { pt: 'Só guinada', en: 'Yaw only' },
-    a: [deg(0), deg(0), deg(0)],
-    b: [deg(120), deg(0), deg(0)],
+    a: [degToRad(0), degToRad(0), degToRad(0)],
+    b: [degToRad(120), degToRad(0), degToRad(0)],
   },
   {
     label: { pt: 'Meia volta de rolagem', en: 'Half a roll' },
-    a: [deg(0), deg(0), deg(0)],
-    b: [deg(0), deg(0), deg(170)],
+    a: [degToRad(0), degToRad(0), degToRad(0)],
+    b: [degToRad(0), degToRad(0), degToRad(170)],
   },
 ];
 const START = PRESETS[0] as Preset;
-const START_CAMERA = { azimuth: deg(-58), elevation: deg(24) };
+const START_CAMERA = { azimuth: degToRad(-58), elevation: degToRad(24) };
 
 const STATE = defineState({
   ...orientationPairFields(START.a, START.b),
@@ -420,7 +419,7 @@ mountSlide((context) => {
     const q = randomUnitQuat(new Float64Array(4), seededRandom(seed));
     const e = eulerFromQuat(new Float64Array(3), q, 'ZYX');
     // Whole degrees, so the link stays short and the sliders show round numbers.
-    const whole = (i: number) => deg(Math.round(((e[i] as number) * 180) / Math.PI));
+    const whole = (i: number) => degToRad(Math.round(((e[i] as number) * 180) / Math.PI));
     return [whole(0), whole(1), whole(2)];
   };
   const random = actionButton({ pt: 'A e B ao acaso', en: 'Random A and B' }, () =>

@@ -1,10 +1,11 @@
 /**
- * Slide 4, "Ângulos de Euler e matrizes": a rotation matrix built from three angles as a product of
+ * "Ângulos de Euler e matrizes": a rotation matrix built from three angles as a product of
  * elementary rotations. The demo writes the product symbolically (in c₁ = cos θ₁, s₁ = sin θ₁ …)
  * for any of the 24 conventions, multiplies it out, and shows its live value beside the airplane it
  * turns. A switch writes the same rotation for row vectors (every factor transposed, in reverse
  * order), which is the form the lecture's slide uses (erratum 3).
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createAxes, createAxisLines } from '../../gl/geometry';
@@ -25,21 +26,20 @@ import {
   symbolicTranspose,
   type SymbolicMatrix,
 } from '../../math/symbolic';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, boolean, choice, defineState } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle, formatNumber } from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, boolean, choice, defineState } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { conventionChoice, Toggle } from '../../ui/widgets/controls';
 import { MatrixGrid } from '../../ui/widgets/matrix-grid';
 import { MatrixReadout, QuaternionReadout } from '../../ui/widgets/readouts';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const SUBSCRIPT = ['₁', '₂', '₃'] as const;
 const AXIS_NAMES = ['x', 'y', 'z'] as const;
 const WORLD_AXIS = 2.2;
@@ -47,9 +47,9 @@ const BODY_AXIS = 1.5;
 
 const STATE = defineState({
   seq: choice(EULER_SEQUENCES, 'XYZ'),
-  a1: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
-  a2: angle({ default: deg(40), min: -Math.PI, max: Math.PI }),
-  a3: angle({ default: deg(-25), min: -Math.PI, max: Math.PI }),
+  a1: angle({ default: degToRad(30), min: -Math.PI, max: Math.PI }),
+  a2: angle({ default: degToRad(40), min: -Math.PI, max: Math.PI }),
+  a3: angle({ default: degToRad(-25), min: -Math.PI, max: Math.PI }),
   rows: boolean({ default: false }),
 });
 
@@ -112,7 +112,7 @@ mountSlide((context) => {
         bodyAxes?.dispose();
       },
     },
-    { azimuth: deg(-50), elevation: deg(22), distance: 6.2, target: [0, 0, 0] },
+    { azimuth: degToRad(-50), elevation: degToRad(22), distance: 6.2, target: [0, 0, 0] },
   );
   // The body's axes are the columns of R: their labels ride on the arrows' tips.
   const bodyLabel = (i: number) => ({

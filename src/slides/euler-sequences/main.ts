@@ -1,9 +1,10 @@
 /**
- * Slide 5, "Sequências de Euler": the 12 axis sequences (6 Tait–Bryan, 6 proper Euler), each read
+ * "Sequências de Euler": the 12 axis sequences (6 Tait–Bryan, 6 proper Euler), each read
  * intrinsically (about the body's axes) or extrinsically (about the world's): 24 conventions. Two
  * airplanes side by side play the same three angles read both ways, intrinsic 'ABC' (a, b, c) and
  * extrinsic 'cba' (c, b, a): different moves on the way, the same pose at the end.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { AXIS_COLORS, createAirplane, createArrow, createAxisLines } from '../../gl/geometry';
@@ -21,23 +22,22 @@ import {
 } from '../../math/euler';
 import { rotationAngleBetween, greatCircleRotation } from '../../math/sphere';
 import { mat3FromQuat, rotateVec3 } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle } from '../../ui/format';
-import { actionButton, heading, legend } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, choice, defineState, number } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle } from '../../ui/format/format';
+import { actionButton, heading, legend } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
-import { ProgressPlayer } from '../../ui/progress-player';
+import { ProgressPlayer } from '../../ui/widgets/progress-player';
 import { prefersReducedMotion } from '../../ui/widgets/controls';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import { RadioButtons } from '../../ui/widgets/radio-buttons';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const LETTERS = ['x', 'y', 'z'] as const;
 /** How far each airplane stands from the middle, along the camera's right. */
 const SPREAD = 1.6;
@@ -51,9 +51,9 @@ const ORDERS: readonly string[] = AXIS_ORDERS;
 
 const STATE = defineState({
   seq: choice(EULER_SEQUENCES, 'XYZ'),
-  a1: angle({ default: deg(40), min: -Math.PI, max: Math.PI }),
-  a2: angle({ default: deg(50), min: -Math.PI, max: Math.PI }),
-  a3: angle({ default: deg(60), min: -Math.PI, max: Math.PI }),
+  a1: angle({ default: degToRad(40), min: -Math.PI, max: Math.PI }),
+  a2: angle({ default: degToRad(50), min: -Math.PI, max: Math.PI }),
+  a3: angle({ default: degToRad(60), min: -Math.PI, max: Math.PI }),
   t: number({ default: 3, min: 0, max: 3 }),
 });
 
@@ -168,7 +168,7 @@ mountSlide((context) => {
         for (const arrow of arrows) arrow.dispose();
       },
     },
-    { azimuth: deg(-65), elevation: deg(20), distance: 7.6, target: [0, 0, 0] },
+    { azimuth: degToRad(-65), elevation: degToRad(20), distance: 7.6, target: [0, 0, 0] },
   );
   /** The two airplanes stand along the camera's right, so they stay side by side as it orbits. */
   function placeCentres(): void {

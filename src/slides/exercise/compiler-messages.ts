@@ -7,7 +7,7 @@
  * on that previous line. Pure: no DOM, no WebGL. The strings matched are ANGLE's (Chromium,
  * Firefox, Safari: the translator every WebGL implementation runs before the driver).
  */
-import type { Bilingual } from '../../ui/bilingual';
+import type { Bilingual } from '../../ui/shell/bilingual';
 import { stripComments } from './glsl-check';
 
 export interface Explained {

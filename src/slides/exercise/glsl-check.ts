@@ -4,7 +4,7 @@
  * (while, do … while, or a for loop whose header is not a counter running between literal numbers)
  * could hang the GPU, so it is refused with a message at its line. Pure: no DOM, no WebGL.
  */
-import type { Bilingual } from '../../ui/bilingual';
+import type { Bilingual } from '../../ui/shell/bilingual';
 
 import { MAX_SOURCE_BYTES } from './limits';
 

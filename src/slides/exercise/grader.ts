@@ -10,7 +10,7 @@ import shade100 from '../../../shaders/shade-100.frag?raw';
 import shade300 from '../../../shaders/shade.frag?raw';
 import { ATTRIBUTES, contextGeneration, type GpuMesh } from '../../gl/buffers';
 import { createProgram, ShaderError, uniformLocations } from '../../gl/program';
-import type { Bilingual } from '../../ui/bilingual';
+import type { Bilingual } from '../../ui/shell/bilingual';
 import { explainCompilerMessage } from './compiler-messages';
 import type { GradeCase } from './diagnosis';
 import type { GlslVersion } from './glsl-check';

@@ -1,28 +1,29 @@
 /**
- * Slide 32, "Tarefa": write a vertex shader that rotates the vertices by the quaternion uniform
+ * "Tarefa": write a vertex shader that rotates the vertices by the quaternion uniform
  * u_rotation. The student types GLSL (ES 3.00 or 1.00) in an editor; their shader draws the model
  * live in its own WebGL context beside the reference rendering, compile errors show at their
  * line, and a grader runs the shader through transform feedback on 245 cases (random, non-unit and
  * the known poses) and names the typical mistakes by their output. The work is kept in
  * localStorage and in the link (compressed).
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { mat4 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createAxisLines, createCube } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
 import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatNumber, formatSmall } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { getLanguage, onPreferencesChange } from '../../ui/preferences';
-import { formatVector } from '../../ui/quaternion-text';
-import { mountSlide, type DemoContext } from '../../ui/shell';
-import { directionAt, SpherePointSliders } from '../../ui/sphere-picker';
-import { axisLabels, createStage } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, choice, defineState, number, type Field } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatNumber, formatSmall } from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { getLanguage, onPreferencesChange } from '../../ui/shell/preferences';
+import { formatVector } from '../../ui/format/quaternion-text';
+import { mountSlide, type DemoContext } from '../../ui/shell/shell';
+import { directionAt, SpherePointSliders } from '../../ui/pointer/sphere-picker';
+import { axisLabels, createStage } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, choice, defineState, number, type Field } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
 import { NumberSlider } from '../../ui/widgets/number-slider';
@@ -38,7 +39,6 @@ import type * as WorkbenchModule from './workbench';
 /** The editor, the student's view and the grader: one chunk loaded after the reference view. */
 type Workbench = typeof WorkbenchModule;
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const STORAGE_KEY = 'lesson.exercise.source';
 const BACKUP_KEY = 'lesson.exercise.before-link';
 /** Wait this long after the last keystroke before compiling. */
@@ -65,15 +65,20 @@ const BAD_LINK: Bilingual = {
 };
 
 const STATE = defineState({
-  th: angle({ default: deg(60), min: deg(-360), max: deg(360) }),
-  lon: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
-  lat: angle({ default: deg(40), min: -Math.PI / 2, max: Math.PI / 2 }),
+  th: angle({ default: degToRad(60), min: degToRad(-360), max: degToRad(360) }),
+  lon: angle({ default: degToRad(30), min: -Math.PI, max: Math.PI }),
+  lat: angle({ default: degToRad(40), min: -Math.PI / 2, max: Math.PI / 2 }),
   len: number({ default: 1, min: 0.5, max: 2, step: 0.05 }),
   model: choice(MODELS, 'airplane'),
   src: sourceField,
 });
 
-const CAMERA = { azimuth: deg(35), elevation: deg(22), distance: 7.5, target: [0, 0, 0] as const };
+const CAMERA = {
+  azimuth: degToRad(35),
+  elevation: degToRad(22),
+  distance: 7.5,
+  target: [0, 0, 0] as const,
+};
 const SCALE = { airplane: 1.1, cube: 1.25 };
 
 /** The driver's words as they came; the page's own in the reader's language. */
@@ -249,8 +254,8 @@ function createExerciseDemo(context: DemoContext) {
   };
   const angleSlider = new AngleSlider({
     label: { pt: 'Ângulo θ', en: 'Angle θ' },
-    minRadians: deg(-360),
-    maxRadians: deg(360),
+    minRadians: degToRad(-360),
+    maxRadians: degToRad(360),
     valueRadians: values.th,
     onInput: (value) => {
       values.th = value;

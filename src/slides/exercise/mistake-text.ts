@@ -3,7 +3,7 @@
  * (diagnosis.ts) computes and how to fix it. Loaded with the workbench, the only place a grade
  * comes from, which keeps them off the page's first download.
  */
-import type { Bilingual } from '../../ui/bilingual';
+import type { Bilingual } from '../../ui/shell/bilingual';
 import type { Grade } from './diagnosis';
 
 export const MISTAKE_TEXT: Record<NonNullable<Grade['mistake']>, Bilingual> = {

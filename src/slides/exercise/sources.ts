@@ -5,7 +5,7 @@
  * names are the site's own (shaders/quat-rotate.vert, src/gl/buffers.ts ATTRIBUTES), so the
  * student's shader draws the lesson's meshes and pairs with shaders/shade.frag.
  */
-import type { Language } from '../../ui/preferences';
+import type { Language } from '../../ui/shell/preferences';
 
 interface Words {
   readonly header: string;

@@ -12,7 +12,7 @@ import { createContext, releaseContext } from '../../gl/context';
 import { FrameLoop } from '../../gl/frame';
 import { createAirplane, createAxisLines, createCube, type Mesh } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
-import { h } from '../../ui/dom';
+import { h } from '../../ui/shell/dom';
 import type { GradeCase } from './diagnosis';
 import type { GlslVersion } from './glsl-check';
 import {

@@ -1,30 +1,29 @@
 /**
- * Slide 10, "Gimbal lock": when the inner ring's axis lines up with the outer ring's, the two turn
+ * "Gimbal lock": when the inner ring's axis lines up with the outer ring's, the two turn
  * the model about the same line and one degree of freedom is lost (for as long as the middle angle
  * stays there). The rig with its distance-to-lock meter, the slide's two cases as presets (Z-X-Z at
  * β = 0, X-Y-Z at β = π/2) with their matrices live beside the symbolic forms, and a check that at
  * the lock turning α or γ by the same amount (γ the other way where α − γ counts, compare.ts) ends
  * in the same orientation.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import type { mat3 } from 'gl-matrix';
 import { lockSign } from '../../math/gimbal';
 import { mat3FromQuat } from '../../math/quat';
 import { wrapAngle } from '../../math/euler';
 import type { AxisOrder } from '../../math/gimbal';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
-import { GimbalDemo, gimbalFields } from '../../ui/gimbal-demo';
-import { heading } from '../../ui/localized';
-import { getUnits, onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { choice, defineState } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle, formatNumber } from '../../ui/format/format';
+import { GimbalDemo, gimbalFields } from '../../ui/scene/gimbal-demo';
+import { heading } from '../../ui/shell/localized';
+import { getUnits, onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { choice, defineState } from '../../ui/demo/url-state';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 import { compareNudges } from './compare';
-
-const deg = (d: number) => (d * Math.PI) / 180;
 
 type PresetId = 'zxz' | 'xyz';
 
@@ -73,12 +72,12 @@ function setRows(out: mat3, rows: readonly number[]): mat3 {
 }
 
 const STATE = defineState({
-  ...gimbalFields({ seq: 'XYZ', alpha: deg(30), beta: deg(90), gamma: deg(20) }),
+  ...gimbalFields({ seq: 'XYZ', alpha: degToRad(30), beta: degToRad(90), gamma: degToRad(20) }),
   preset: choice(['zxz', 'xyz', 'none'] as const, 'xyz'),
 });
 
 /** How far the comparison line turns α, and γ (the other way where α − γ counts). */
-const NUDGE = deg(20);
+const NUDGE = degToRad(20);
 
 mountSlide((context) => {
   const url = bindUrlState(STATE, context);
@@ -192,7 +191,7 @@ mountSlide((context) => {
       pt: 'Um avião preso a um cardã de três anéis; no travamento, os dois anéis cujos eixos se alinham ficam contornados de amarelo.',
       en: 'An airplane held by a three-ring gimbal; at the lock, the two rings whose axes line up are outlined in yellow.',
     },
-    view: { azimuth: deg(-72), elevation: deg(24) },
+    view: { azimuth: degToRad(-72), elevation: degToRad(24) },
     onChange: render,
     onSequenceChosen: () => {
       values.preset = 'none';

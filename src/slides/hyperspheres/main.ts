@@ -1,17 +1,18 @@
 /**
- * Slide 28, "Hiperesferas": standing at an orientation q on S³ there are three directions to walk
+ * "Hiperesferas": standing at an orientation q on S³ there are three directions to walk
  * in, one for each axis u of 3D; walking a 4D distance s along the great circle exp(s u) q turns
  * the model by 2s about u. So a 90° arc is a half turn, 180° of arc (reaching −q) a full 360° turn
  * with the model back as it was, and only 360° of arc (a 720° turn) brings the quaternion back to
  * q. The reader picks q (axis and angle) and the direction u, and moves along the arc.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { angle4D, stereographicProjection } from '../../math/sphere';
 import { greatCirclePoint, tangentAlongAxis } from '../../math/hypersphere';
 import { quatFromAxisAngle } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, readoutLine } from '../../ui/dom';
-import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, readoutLine } from '../../ui/shell/dom';
+import { formatAngle, formatNumber, formatQuaternionPair } from '../../ui/format/format';
 import {
   GREAT_SPHERES,
   formatProjection,
@@ -19,38 +20,37 @@ import {
   HypersphereView,
   type S3Arc,
   type S3Point,
-} from '../../ui/hypersphere-view';
-import { actionButton, heading, legend } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { ProgressPlayer } from '../../ui/progress-player';
-import { formatVector } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
-import { directionAt, SpherePointSliders } from '../../ui/sphere-picker';
-import { HANDLE_COLORS, HIGHLIGHT } from '../../ui/sphere-scene';
-import { t } from '../../ui/strings';
-import { angle, defineState, subset } from '../../ui/url-state';
+} from '../../ui/scene/hypersphere-view';
+import { actionButton, heading, legend } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { ProgressPlayer } from '../../ui/widgets/progress-player';
+import { formatVector } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
+import { directionAt, SpherePointSliders } from '../../ui/pointer/sphere-picker';
+import { HANDLE_COLORS, HIGHLIGHT } from '../../ui/scene/sphere-scene';
+import { t } from '../../ui/shell/strings';
+import { angle, defineState, subset } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const TURN = 2 * Math.PI;
 /** Seconds for the whole circle, s from 0 to 360°. */
 const SECONDS = 8;
 const CIRCLE_GREY = [0.55, 0.57, 0.62] as const;
 
 const STATE = defineState({
-  alon: angle({ default: deg(20), min: -Math.PI, max: Math.PI }),
-  alat: angle({ default: deg(35), min: -Math.PI / 2, max: Math.PI / 2 }),
-  qa: angle({ default: deg(140), min: -TURN, max: TURN }),
+  alon: angle({ default: degToRad(20), min: -Math.PI, max: Math.PI }),
+  alat: angle({ default: degToRad(35), min: -Math.PI / 2, max: Math.PI / 2 }),
+  qa: angle({ default: degToRad(140), min: -TURN, max: TURN }),
   ulon: angle({ default: 0, min: -Math.PI, max: Math.PI }),
-  ulat: angle({ default: deg(90), min: -Math.PI / 2, max: Math.PI / 2 }),
-  s: angle({ default: deg(60), min: 0, max: TURN }),
+  ulat: angle({ default: degToRad(90), min: -Math.PI / 2, max: Math.PI / 2 }),
+  s: angle({ default: degToRad(60), min: 0, max: TURN }),
   ref: subset(GREAT_SPHERES, ['w']),
 });
 
 const PRESETS = [
   { name: 'i', lon: 0, lat: 0 },
-  { name: 'j', lon: deg(90), lat: 0 },
-  { name: 'k', lon: 0, lat: deg(90) },
+  { name: 'j', lon: degToRad(90), lat: 0 },
+  { name: 'k', lon: 0, lat: degToRad(90) },
 ] as const;
 
 mountSlide((context) => {
@@ -186,7 +186,7 @@ mountSlide((context) => {
     },
     frame: () => changed(false),
     stopped: () => {
-      values.s = deg(Math.round((values.s * 180) / Math.PI));
+      values.s = degToRad(Math.round((values.s * 180) / Math.PI));
       distance.set(values.s);
       changed();
     },
@@ -194,7 +194,7 @@ mountSlide((context) => {
   const stops = [0, 90, 180, 270, 360].map((degrees) =>
     actionButton({ pt: `s = ${degrees}°`, en: `s = ${degrees}°` }, () => {
       play.stop();
-      values.s = deg(degrees);
+      values.s = degToRad(degrees);
       distance.set(values.s);
       changed();
     }),
@@ -235,7 +235,7 @@ mountSlide((context) => {
       distanceText,
       turnText,
       readoutLine('u =', formatVector(u)),
-      readoutLine('exp(s u) =', formatQuaternion(turn, 3)),
+      readoutLine('exp(s u) =', formatQuaternionPair(turn, 3)),
     );
     const degrees = Math.round(((s * 180) / Math.PI) * 1000) / 1000;
     milestone.hidden = ![90, 180, 270, 360].includes(degrees);
@@ -263,11 +263,11 @@ mountSlide((context) => {
               : '';
     const phi = angle4D([0, 0, 0, 1], walked);
     pointLines.replaceChildren(
-      readoutLine('q =', formatQuaternion(q, 3)),
+      readoutLine('q =', formatQuaternionPair(q, 3)),
       readoutLine('P(q) =', formatProjection(projectedQ)),
-      readoutLine('−q =', formatQuaternion(minusQ, 3)),
+      readoutLine('−q =', formatQuaternionPair(minusQ, 3)),
       readoutLine('P(−q) =', formatProjection(projectedMinusQ)),
-      readoutLine('q(s) =', formatQuaternion(walked, 3)),
+      readoutLine('q(s) =', formatQuaternionPair(walked, 3)),
       readoutLine('P(q(s)) =', formatProjection(projectedWalked)),
       readoutLine(
         t({ pt: 'Ângulo 4D de 1 até q(s):', en: '4D angle from 1 to q(s):' }),

@@ -1,5 +1,5 @@
 /**
- * Slide 30, "Lerp e slerp": three airplanes race between the same two keys A and B, driven by
+ * "Lerp e slerp": three airplanes race between the same two keys A and B, driven by
  * the raw lerp of the quaternions, by nlerp (the lerp normalized) and by slerp. Plotted over t:
  * the angle turned from A, the angular speed (constant only for slerp) and |q(t)| (below 1 for
  * lerp, whose airplane is drawn shrunk by |q|², as the sandwich q p q̄ of a non-unit quaternion
@@ -9,20 +9,21 @@
  * `data-norm` (|q| at t), `data-speed` (|ω| at t, rad per unit of t), and `data-speed-min`,
  * `data-speed-max`, `data-norm-min` over the plotted samples of t in [0, 1].
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import type { quat, ReadonlyQuat } from 'gl-matrix';
 import { angularVelocity, lerp4, nlerp, slerp, type QuatSampler } from '../../math/interpolate';
 import { dot4, normalizeQuat, quatLength } from '../../math/quat';
 import { rotationAngleBetween } from '../../math/sphere';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { createModelStage } from '../../ui/model-stage';
-import { getUnits, onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { defineState, number } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle, formatNumber, formatQuaternionPair } from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { createModelStage } from '../../ui/scene/model-stage';
+import { getUnits, onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { defineState, number } from '../../ui/demo/url-state';
 import {
   orientationPairFields,
   OrientationPair,
@@ -30,8 +31,6 @@ import {
 } from '../../ui/widgets/orientation-sliders';
 import { ParameterPlayer } from '../../ui/widgets/parameter-player';
 import { createPlot, type Plot } from '../../ui/widgets/plot';
-
-const deg = (d: number) => (d * Math.PI) / 180;
 
 interface Preset {
   readonly label: Bilingual;
@@ -41,23 +40,23 @@ interface Preset {
 const PRESETS: readonly Preset[] = [
   {
     label: { pt: 'Quase meia volta (170°)', en: 'Almost half a turn (170°)' },
-    a: [deg(0), deg(0), deg(0)],
-    b: [deg(170), deg(0), deg(0)],
+    a: [degToRad(0), degToRad(0), degToRad(0)],
+    b: [degToRad(170), degToRad(0), degToRad(0)],
   },
   {
     label: { pt: 'Um quarto de volta', en: 'A quarter turn' },
-    a: [deg(0), deg(0), deg(0)],
-    b: [deg(90), deg(0), deg(0)],
+    a: [degToRad(0), degToRad(0), degToRad(0)],
+    b: [degToRad(90), degToRad(0), degToRad(0)],
   },
   {
     label: { pt: 'Inclinado', en: 'Tilted' },
-    a: [deg(-40), deg(20), deg(10)],
-    b: [deg(110), deg(-30), deg(70)],
+    a: [degToRad(-40), degToRad(20), degToRad(10)],
+    b: [degToRad(110), degToRad(-30), degToRad(70)],
   },
   {
     label: { pt: 'Perto', en: 'Close' },
-    a: [deg(0), deg(0), deg(0)],
-    b: [deg(25), deg(10), deg(15)],
+    a: [degToRad(0), degToRad(0), degToRad(0)],
+    b: [degToRad(25), degToRad(10), degToRad(15)],
   },
 ];
 const START = PRESETS[0] as Preset;
@@ -213,7 +212,7 @@ mountSlide((context) => {
       const norm = quatLength(q);
       const speed = speedOf(method, time);
       const [quatCell, normCell, angleCell, speedCell] = cells;
-      quatCell.textContent = formatQuaternion(q, 3);
+      quatCell.textContent = formatQuaternionPair(q, 3);
       normCell.textContent = formatNumber(norm, 4);
       normCell.classList.toggle('bad', Math.abs(norm - 1) > 5e-5);
       angleCell.textContent = formatAngle(angleFromA(q));

@@ -1,10 +1,11 @@
 /**
- * Slide 12, "Representação matricial": why matrices, which the GPU applies so well, are not how
+ * "Representação matricial": why matrices, which the GPU applies so well, are not how
  * orientations are kept or interpolated. The 3D view: the entry-wise lerp (1 − t)A + tB of two
  * rotation matrices, drawn through the matrix route so the airplane visibly shrinks, beside slerp
  * of the same two rotations. Below: drift, a small rotation composed N times in float32 with and
  * without re-orthonormalization every k steps, its error plotted.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { mat4, type quat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -15,15 +16,15 @@ import { greatCircleRotation, rotationAngleBetween } from '../../math/sphere';
 import { mat3FromQuat } from '../../math/quat';
 import { quatFromEuler } from '../../math/euler';
 import { slerp } from '../../math/interpolate';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, uid } from '../../ui/dom';
-import { formatAngle, formatCount, formatNumber, formatScientific } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { getLanguage, onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, choice, defineState, number } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, uid } from '../../ui/shell/dom';
+import { formatAngle, formatCount, formatNumber, formatScientific } from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { getLanguage, onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
 import {
@@ -35,8 +36,6 @@ import { ParameterPlayer } from '../../ui/widgets/parameter-player';
 import { createPlot, type Plot } from '../../ui/widgets/plot';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 import { DriftRun, type DriftErrors } from './drift';
-
-const deg = (d: number) => (d * Math.PI) / 180;
 
 /* ------------------------------------------------------------------------------------------ */
 /* State                                                                                        */
@@ -54,18 +53,18 @@ interface Pair {
 const PAIRS: readonly Pair[] = [
   {
     label: { pt: 'Quase meia volta', en: 'Almost half a turn' },
-    a: [deg(-60), deg(10), deg(0)],
-    b: [deg(90), deg(-20), deg(50)],
+    a: [degToRad(-60), degToRad(10), degToRad(0)],
+    b: [degToRad(90), degToRad(-20), degToRad(50)],
   },
   {
     label: { pt: 'Um quarto de volta', en: 'A quarter turn' },
-    a: [deg(0), deg(0), deg(0)],
-    b: [deg(90), deg(0), deg(0)],
+    a: [degToRad(0), degToRad(0), degToRad(0)],
+    b: [degToRad(90), degToRad(0), degToRad(0)],
   },
   {
     label: { pt: 'Perto', en: 'Close' },
-    a: [deg(0), deg(0), deg(0)],
-    b: [deg(20), deg(10), deg(15)],
+    a: [degToRad(0), degToRad(0), degToRad(0)],
+    b: [degToRad(20), degToRad(10), degToRad(15)],
   },
 ];
 const START = PAIRS[0] as Pair;
@@ -73,7 +72,7 @@ const START = PAIRS[0] as Pair;
 const STATE = defineState({
   ...orientationPairFields(START.a, START.b),
   t: number({ min: 0, max: 1, default: 0.5, step: 0.001 }),
-  step: angle({ default: deg(1), min: deg(0.5), max: deg(45) }),
+  step: angle({ default: degToRad(1), min: degToRad(0.5), max: degToRad(45) }),
   steps: choice(STEPS, '100000'),
   every: choice(EVERY, '100'),
   metric: choice(METRICS, 'orthogonality'),
@@ -87,7 +86,7 @@ const SAMPLES = 400;
 const SLICE_MS = 8;
 
 /** Where the two airplanes stand: to the left and right of the starting camera's view. */
-const CAMERA_AZIMUTH = deg(-62);
+const CAMERA_AZIMUTH = degToRad(-62);
 const RIGHT: Vec3 = [-Math.sin(CAMERA_AZIMUTH), Math.cos(CAMERA_AZIMUTH), 0];
 const SPACING = 1.3;
 const LERP_AT: Vec3 = [-SPACING * RIGHT[0], -SPACING * RIGHT[1], 0];
@@ -184,7 +183,7 @@ mountSlide((context) => {
         for (const arrow of arrows) arrow.dispose();
       },
     },
-    { azimuth: CAMERA_AZIMUTH, elevation: deg(22), distance: 7, target: [0, 0, 0] },
+    { azimuth: CAMERA_AZIMUTH, elevation: degToRad(22), distance: 7, target: [0, 0, 0] },
   );
   const above =
     (at: Vec3): (() => Vec3) =>
@@ -309,8 +308,8 @@ mountSlide((context) => {
   // (a) Drift, in its own panel under the demo.
   const stepSlider = new AngleSlider({
     label: { pt: 'Ângulo da rotação pequena S', en: 'Angle of the small rotation S' },
-    minRadians: deg(0.5),
-    maxRadians: deg(45),
+    minRadians: degToRad(0.5),
+    maxRadians: degToRad(45),
     valueRadians: values.step,
     onInput: (v) => {
       values.step = v;

@@ -1,5 +1,5 @@
 /**
- * The keys of slide 31 ("Interpolando mais que duas rotações") and what is measured on them, apart
+ * The keys of the slide "Interpolando mais que duas rotações" and what is measured on them, apart
  * from the page so they can be tested: the URL form of a list of timed keys, the edits the student
  * makes (add, remove, reorder, retime) as pure functions, and the angular speed on either side of
  * each inner key, where piecewise slerp jumps and SQUAD does not.
@@ -13,7 +13,7 @@ import {
   type SplineKind,
 } from '../../math/interpolate';
 import { quatFromEuler } from '../../math/euler';
-import type { Bilingual } from '../../ui/strings';
+import type { Bilingual } from '../../ui/shell/strings';
 import {
   list,
   number,
@@ -22,7 +22,7 @@ import {
   type Decoded,
   type Field,
   type QuatTuple,
-} from '../../ui/url-state';
+} from '../../ui/demo/url-state';
 
 /** One key: its time in seconds and its orientation (unit, [x, y, z, w]). */
 export interface Key {

@@ -1,5 +1,5 @@
 /**
- * Slide 31, "Interpolando mais que duas rotações": three to six keys the student sets (an arcball
+ * "Interpolando mais que duas rotações": three to six keys the student sets (an arcball
  * drag on the view turns the selected key; times typed per key; keys added, removed, reordered),
  * the airplane flying through them by piecewise slerp or by SQUAD, the path of its nose on a
  * sphere for both, and |ω(t)| plotted for both with the key times marked: slerp's jumps at every
@@ -10,6 +10,7 @@
  * moment before and after the key). The canvas has `data-ball-cx`, `data-ball-cy`, `data-ball-r`
  * (the arcball, in CSS pixels from its border-box corner).
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import type { quat, ReadonlyQuat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -18,18 +19,23 @@ import { MeshRenderer } from '../../gl/renderer';
 import { conjugate, rotateVec3 } from '../../math/quat';
 import { sampleQuatSpline, type QuatSpline, type SplineKind } from '../../math/interpolate';
 import { viewToWorldOf } from '../../math/arcball';
-import type { ArcballControl, Ball } from '../../ui/arcball-control';
-import type { ArcballOverlay } from '../../ui/arcball-overlay';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, uid } from '../../ui/dom';
-import { formatAngle, formatNumber, formatQuaternion, parseTypedNumber } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { getUnits, onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { HIGHLIGHT, Marker, scaled } from '../../ui/sphere-scene';
-import { createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, choice, defineState, integer, number } from '../../ui/url-state';
+import type { ArcballControl, Ball } from '../../ui/pointer/arcball-control';
+import type { ArcballOverlay } from '../../ui/pointer/arcball-overlay';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, uid } from '../../ui/shell/dom';
+import {
+  formatAngle,
+  formatNumber,
+  formatQuaternionPair,
+  parseTypedNumber,
+} from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { getUnits, onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { HIGHLIGHT, Marker, scaled } from '../../ui/scene/sphere-scene';
+import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, choice, defineState, integer, number } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
 import { ParameterPlayer } from '../../ui/widgets/parameter-player';
@@ -54,8 +60,6 @@ import {
   type Key,
 } from './keys';
 
-const deg = (d: number) => (d * Math.PI) / 180;
-
 const KINDS = ['slerp', 'squad'] as const satisfies readonly SplineKind[];
 const KIND_NAMES: Record<SplineKind, Bilingual> = {
   slerp: { pt: 'slerp por partes', en: 'piecewise slerp' },
@@ -68,14 +72,19 @@ const KIND_COLORS: Record<SplineKind, { css: string; gl: Color }> = {
 
 const STATE = defineState({
   // The camera's turn about the vertical: dragging is the arcball's, so a slider turns the view.
-  view: angle({ default: deg(-58), min: -Math.PI, max: Math.PI }),
+  view: angle({ default: degToRad(-58), min: -Math.PI, max: Math.PI }),
   u: number({ min: 0, max: 1, default: 0.35, step: 0.001 }),
   keys: keysField,
   key: integer({ min: 1, max: MAX_KEYS, default: 2 }),
   kind: choice(KINDS, 'squad'),
 });
 
-const CAMERA = { azimuth: deg(-58), elevation: deg(24), distance: 7, target: [0, 0, 0] as const };
+const CAMERA = {
+  azimuth: degToRad(-58),
+  elevation: degToRad(24),
+  distance: 7,
+  target: [0, 0, 0] as const,
+};
 /** lookAtPerspective's vertical field of view (the stage's). */
 const FIELD_OF_VIEW = Math.PI / 5;
 const RADIUS = 1.6;
@@ -90,7 +99,7 @@ const GHOST_AT = RADIUS + 0.38;
 const PATH_SAMPLES = 121;
 const PLOT_SAMPLES = 400;
 /** Turn of a button press on the selected key. */
-const TURN_STEP = deg(15);
+const TURN_STEP = degToRad(15);
 const NOSE: readonly [number, number, number] = [1, 0, 0];
 
 mountSlide((context) => {
@@ -258,7 +267,10 @@ mountSlide((context) => {
 
   let control: ArcballControl | null = null;
   if (canvas)
-    void Promise.all([import('../../ui/arcball-control'), import('../../ui/arcball-overlay')]).then(
+    void Promise.all([
+      import('../../ui/pointer/arcball-control'),
+      import('../../ui/pointer/arcball-overlay'),
+    ]).then(
       ([{ ArcballControl }, { ArcballOverlay }]) => {
         if (disposed) return;
         overlay = new ArcballOverlay();
@@ -665,7 +677,7 @@ mountSlide((context) => {
     for (const cell of nowCells) {
       sampleQuatSpline(other, spline, time, cell.kind);
       cell.name.textContent = `${cell.kind === values.kind ? '▶ ' : ''}${t(KIND_NAMES[cell.kind])}`;
-      cell.q.textContent = formatQuaternion(other, 3);
+      cell.q.textContent = formatQuaternionPair(other, 3);
       cell.speed.textContent = speedText(angularSpeed(spline, cell.kind, time));
     }
     const jointHeads: Bilingual[] = [

@@ -1,38 +1,38 @@
 /**
- * Slide 29, "Interpolação de quatérnios": two orientations are four points of S³, ±p and ±q, and
+ * "Interpolação de quatérnios": two orientations are four points of S³, ±p and ±q, and
  * from p two great arcs reach the orientation q: the one to q and the one to −q, together half a
  * great circle. One turns less than 180° in 3D, the other more. Interpolating from p to q as they
  * are may take the long one; negating q when p · q < 0 always takes the short one. The reader sets
  * p and q, sees both arcs on the S³ view, and switches between the shortest and the direct path
  * while the airplane follows slerp along the chosen one.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { dot4, quatFromAxisAngle } from '../../math/quat';
 import { greatArcBetween } from '../../math/hypersphere';
 import { slerp, type InterpolationPath } from '../../math/interpolate';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, readoutLine } from '../../ui/dom';
-import { formatAngle, formatNumber, formatQuaternion } from '../../ui/format';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, readoutLine } from '../../ui/shell/dom';
+import { formatAngle, formatNumber, formatQuaternionPair } from '../../ui/format/format';
 import {
   GREAT_SPHERES,
   GreatSphereToggles,
   HypersphereView,
   type S3Point,
-} from '../../ui/hypersphere-view';
-import { GreatCircleFigure } from '../../ui/great-circle-figure';
-import { actionButton, heading, legend } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { directionAt, SpherePointSliders } from '../../ui/sphere-picker';
-import { HANDLE_COLORS, HIGHLIGHT } from '../../ui/sphere-scene';
-import { t } from '../../ui/strings';
-import { angle, choice, defineState, number, subset } from '../../ui/url-state';
+} from '../../ui/scene/hypersphere-view';
+import { GreatCircleFigure } from '../../ui/scene/great-circle-figure';
+import { actionButton, heading, legend } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { directionAt, SpherePointSliders } from '../../ui/pointer/sphere-picker';
+import { HANDLE_COLORS, HIGHLIGHT } from '../../ui/scene/sphere-scene';
+import { t } from '../../ui/shell/strings';
+import { angle, choice, defineState, number, subset } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Toggle } from '../../ui/widgets/controls';
 import { ParameterPlayer } from '../../ui/widgets/parameter-player';
 import type { Color } from '../../gl/geometry';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const TURN = 2 * Math.PI;
 const PATHS = ['shortest', 'direct'] as const;
 /** The arc that turns less than 180° in 3D, and the one that turns more (labels: CSS classes). */
@@ -42,11 +42,11 @@ const MINUS_Q: Color = [0.72, 0.6, 0.88];
 
 const STATE = defineState({
   plon: angle({ default: 0, min: -Math.PI, max: Math.PI }),
-  plat: angle({ default: deg(90), min: -Math.PI / 2, max: Math.PI / 2 }),
-  pa: angle({ default: deg(120), min: -TURN, max: TURN }),
-  qlon: angle({ default: deg(40), min: -Math.PI, max: Math.PI }),
-  qlat: angle({ default: deg(-20), min: -Math.PI / 2, max: Math.PI / 2 }),
-  qa: angle({ default: deg(250), min: -TURN, max: TURN }),
+  plat: angle({ default: degToRad(90), min: -Math.PI / 2, max: Math.PI / 2 }),
+  pa: angle({ default: degToRad(120), min: -TURN, max: TURN }),
+  qlon: angle({ default: degToRad(40), min: -Math.PI, max: Math.PI }),
+  qlat: angle({ default: degToRad(-20), min: -Math.PI / 2, max: Math.PI / 2 }),
+  qa: angle({ default: degToRad(250), min: -TURN, max: TURN }),
   path: choice(PATHS, 'shortest'),
   t: number({ default: 0.5, min: 0, max: 1, step: 0.001 }),
   ref: subset(GREAT_SPHERES, ['w']),
@@ -253,11 +253,11 @@ mountSlide((context) => {
     followed.dataset.end = followsMinusQ() ? 'minus-q' : 'q';
     followed.dataset.turn = String(turnAngle);
     progress.replaceChildren(
-      readoutLine('p =', formatQuaternion(p, 3)),
-      readoutLine('q =', formatQuaternion(q, 3)),
+      readoutLine('p =', formatQuaternionPair(p, 3)),
+      readoutLine('q =', formatQuaternionPair(q, 3)),
       readoutLine(
         `slerp(p, q, ${formatNumber(values.t, 3)}) =`,
-        formatQuaternion(current, 3),
+        formatQuaternionPair(current, 3),
         's3-walker-line',
       ),
       readoutLine(

@@ -1,5 +1,5 @@
 /**
- * Slide 21, "Produto entre quatérnios": a calculator. The reader types p and q (scalar first, as
+ * "Produto entre quatérnios": a calculator. The reader types p and q (scalar first, as
  * the lecture writes them) and sees (p0 + p1 i + p2 j + p3 k)(q0 + q1 i + q2 j + q3 k) expanded into
  * its sixteen terms, each term's product of units resolved by Hamilton's rules (with erratum 4:
  * the term p1q3 carries ik, not jk), the terms regrouped by unit, and the compact form
@@ -19,16 +19,16 @@ import {
   type UnitIndex,
 } from '../../math/quat-algebra';
 import { hamilton } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, readoutLine } from '../../ui/dom';
-import { formatNumber } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { createModelStage } from '../../ui/model-stage';
-import { onPreferencesChange } from '../../ui/preferences';
-import { formatQuaternion, formatVector } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
-import { t } from '../../ui/strings';
-import { defineState, quaternion } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, readoutLine } from '../../ui/shell/dom';
+import { formatNumber } from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { createModelStage } from '../../ui/scene/model-stage';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { formatQuaternion, formatVector } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
+import { t } from '../../ui/shell/strings';
+import { defineState, quaternion } from '../../ui/demo/url-state';
 import { QuaternionFields } from '../../ui/widgets/quaternion-fields';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 

@@ -1,5 +1,5 @@
 /**
- * Slide 19, "Propriedades": the quaternion product is not commutative, but it is associative and
+ * "Propriedades": the quaternion product is not commutative, but it is associative and
  * distributive, real scalars commute with everything, every non-zero q has the inverse
  * q⁻¹ = ⟨q0, −v⟩/|q|², lengths multiply and conjugation reverses a product. Three quaternions p, q, r
  * (rolled at random from a seed, or typed) and a scalar α; every identity is checked live with the
@@ -9,16 +9,16 @@ import 'katex/dist/katex.min.css';
 import { quat, type ReadonlyQuat } from 'gl-matrix';
 import { conjugate, hamilton, inverse, quatLength } from '../../math/quat';
 import { seededRandom } from '../../math/random';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatNumber } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { createModelStage } from '../../ui/model-stage';
-import { onPreferencesChange } from '../../ui/preferences';
-import { formatQuaternion, formatVector } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { defineState, integer, number, quaternion, type QuatTuple } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatNumber } from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { createModelStage } from '../../ui/scene/model-stage';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { formatQuaternion, formatVector } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { defineState, integer, number, quaternion, type QuatTuple } from '../../ui/demo/url-state';
 import { NumberFields } from '../../ui/widgets/number-fields';
 import { QuaternionFields } from '../../ui/widgets/quaternion-fields';
 

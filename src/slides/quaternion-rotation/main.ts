@@ -1,11 +1,12 @@
 /**
- * Slide 22, "Quatérnios unitários como rotações": a rotation by θ about a unit axis a is
+ * "Quatérnios unitários como rotações": a rotation by θ about a unit axis a is
  * q = ⟨cos θ/2, a sin θ/2⟩, unit because a is. Two rotations compose by the product, q = q2 q1
  * applying q1 first. The reader picks two axes on a glass sphere (drag, or longitude and latitude)
  * and two angles, watches the airplane make the two turns in order, and swaps the order: q1 q2 is
  * the same quaternion when the axes lie on one line or a turn is null, the opposite quaternion (the
  * same rotation) for half turns about perpendicular axes, and another rotation otherwise.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createArrow, createAxisLines } from '../../gl/geometry';
@@ -16,26 +17,31 @@ import {
   longitudeLatitudeFromPoint,
   rotationAngleBetween,
 } from '../../math/sphere';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { ProgressPlayer } from '../../ui/progress-player';
-import { formatQuaternion, formatVector } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
-import { directionAt, SpherePicker, SpherePointSliders } from '../../ui/sphere-picker';
-import { drawTranslucent, GlassSphere, HANDLE_COLORS, Marker, scaled } from '../../ui/sphere-scene';
-import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, boolean, choice, defineState, number } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle, formatNumber } from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { ProgressPlayer } from '../../ui/widgets/progress-player';
+import { formatQuaternion, formatVector } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
+import { directionAt, SpherePicker, SpherePointSliders } from '../../ui/pointer/sphere-picker';
+import {
+  drawTranslucent,
+  GlassSphere,
+  HANDLE_COLORS,
+  Marker,
+  scaled,
+} from '../../ui/scene/sphere-scene';
+import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, boolean, choice, defineState, number } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Toggle } from '../../ui/widgets/controls';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 import { compareOrders } from './commute';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const RADIUS = 1.5;
 const TURN = 2 * Math.PI;
 /** Seconds for both turns. */
@@ -46,10 +52,10 @@ type Order = (typeof ORDERS)[number];
 const STATE = defineState({
   lon1: angle({ default: 0, min: -Math.PI, max: Math.PI }),
   lat1: angle({ default: 0, min: -Math.PI / 2, max: Math.PI / 2 }),
-  th1: angle({ default: deg(90), min: -TURN, max: TURN }),
-  lon2: angle({ default: deg(90), min: -Math.PI, max: Math.PI }),
+  th1: angle({ default: degToRad(90), min: -TURN, max: TURN }),
+  lon2: angle({ default: degToRad(90), min: -Math.PI, max: Math.PI }),
   lat2: angle({ default: 0, min: -Math.PI / 2, max: Math.PI / 2 }),
-  th2: angle({ default: deg(90), min: -TURN, max: TURN }),
+  th2: angle({ default: degToRad(90), min: -TURN, max: TURN }),
   // '21': q = q2 q1 (q1 first); '12': q = q1 q2 (q2 first).
   order: choice(ORDERS, '21'),
   t: number({ default: 2, min: 0, max: 2, step: 0.001 }),
@@ -57,7 +63,7 @@ const STATE = defineState({
 });
 
 /** A dragged axis's angles, rounded to 0.1° so that a copied link gives the same numbers. */
-const tenth = (radians: number) => deg(Math.round((radians * 1800) / Math.PI) / 10);
+const tenth = (radians: number) => degToRad(Math.round((radians * 1800) / Math.PI) / 10);
 
 mountSlide((context) => {
   const url = bindUrlState(STATE, context);
@@ -159,7 +165,7 @@ mountSlide((context) => {
         for (const arrow of arrows) arrow.dispose();
       },
     },
-    { azimuth: deg(-35), elevation: deg(22), distance: 7.3, target: [0, 0, 0] },
+    { azimuth: degToRad(-35), elevation: degToRad(22), distance: 7.3, target: [0, 0, 0] },
   );
   const labels: StageLabel[] = [
     ...axisLabels(RADIUS + 0.2).map((l) => ({ ...l, className: `${l.className} faint` })),
@@ -264,8 +270,8 @@ mountSlide((context) => {
       for (const slider of angleSliders) slider.set(Math.PI);
       points[0]?.set(0, 0);
       setAxis(1, 0, 0, false);
-      points[1]?.set(deg(90), 0);
-      setAxis(2, deg(90), 0);
+      points[1]?.set(degToRad(90), 0);
+      setAxis(2, degToRad(90), 0);
     },
   );
   const ghost = new Toggle(

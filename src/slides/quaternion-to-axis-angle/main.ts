@@ -1,5 +1,5 @@
 /**
- * Slide 26, "Quatérnio para eixo-ângulo": the axis and angle back from q, by the lecture's formula
+ * "Quatérnio para eixo-ângulo": the axis and angle back from q, by the lecture's formula
  * θ = 2 acos q0, a = v / sin(θ/2), and by the robust one, θ = 2 atan2(|v|, q0), a = v / |v| (erratum
  * 5). The reader sets the angle down to 10⁻¹² rad, in double or single precision, and sees where
  * acos loses its digits (cos θ/2 is within rounding of 1) and where it gives θ = 0 and so an axis
@@ -10,22 +10,22 @@ import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { createAirplane, createArrow, createAxisLines } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
 import { greatCircleRotation } from '../../math/sphere';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
 import {
   formatAngle,
   formatNumber,
-  formatQuaternion,
+  formatQuaternionPair,
   formatScientific,
   formatTuple,
   radiansToUnits,
-} from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { getUnits, onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { choice, defineState, direction, number } from '../../ui/url-state';
+} from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { getUnits, onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { choice, defineState, direction, number } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
 import { createPlot, type Plot } from '../../ui/widgets/plot';
@@ -262,7 +262,7 @@ mountSlide((context) => {
     thetaNote.hidden = thetaNote.textContent === '';
     qLine.textContent = t(
       { pt: 'q = {q} (para θ = {theta} rad)', en: 'q = {q} (for θ = {theta} rad)' },
-      { q: formatQuaternion(q, 6), theta: scientific(values.theta) },
+      { q: formatQuaternionPair(q, 6), theta: scientific(values.theta) },
     );
     const gap = 1 - (q[3] as number);
     // acos is ill-conditioned only next to q₀ = ±1 (θ near 0 or 2π): say so only there.

@@ -1,5 +1,5 @@
 /**
- * Slide 25, "Quatérnio para matriz": the rotation matrix of a unit quaternion, written out with
+ * "Quatérnio para matriz": the rotation matrix of a unit quaternion, written out with
  * its live value, checked against the matrix built another way (the columns are the basis vectors
  * sent through the sandwich q eᵢ q⁻¹). The reader types any q: with |q| ≠ 1 the formula stops
  * giving a rotation (the cube visibly stretches) while the sandwich does not. A switch shows the
@@ -13,15 +13,15 @@ import { MeshRenderer } from '../../gl/renderer';
 import { ROTATION_TOLERANCE } from '../../math/matrix';
 import { normalizeQuat, quatLength, rotateVec3Sandwich } from '../../math/quat';
 import { randomUnitQuat, seededRandom } from '../../math/random';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatNumber, formatSmall } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { boolean, defineState, number } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatNumber, formatSmall } from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { boolean, defineState, number } from '../../ui/demo/url-state';
 import { Toggle } from '../../ui/widgets/controls';
 import { MatrixGrid } from '../../ui/widgets/matrix-grid';
 import { NumberFields } from '../../ui/widgets/number-fields';

@@ -1,5 +1,5 @@
 /**
- * Slide 18, "Quatérnios": Hamilton's four units 1, i, j, k and their multiplication table (row ×
+ * "Quatérnios": Hamilton's four units 1, i, j, k and their multiplication table (row ×
  * column), each product explained by the rule that gives it (i² = j² = k² = ijk = −1, ij = k = −ji,
  * …). Beside the algebra, the geometry it will stand for: each of i, j, k as a rotation is a half
  * turn about x, y, z, and a product a·b turns by b first, then by a; the cube shows both turns.
@@ -13,16 +13,16 @@ import {
   type UnitIndex,
 } from '../../math/quat-algebra';
 import { hamilton, quatFromAxisAngle } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { createModelStage } from '../../ui/model-stage';
-import { onPreferencesChange } from '../../ui/preferences';
-import { formatQuaternion } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, choice, defineState } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatAngle } from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { createModelStage } from '../../ui/scene/model-stage';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { formatQuaternion } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, choice, defineState } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 

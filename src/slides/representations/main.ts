@@ -1,5 +1,5 @@
 /**
- * Slide 2, "Representando orientações": one orientation shown at once as Euler angles (any of the 24
+ * "Representando orientações": one orientation shown at once as Euler angles (any of the 24
  * conventions), axis–angle, a rotation matrix and a quaternion (in either component order). Every
  * field is editable, and the others follow; a paste box reads 3, 4, 9 or 16 numbers.
  */
@@ -29,16 +29,16 @@ import {
   gimbalLockDistance,
   quatFromEuler,
 } from '../../math/euler';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, uid } from '../../ui/dom';
-import { formatAngle, formatNumber, radiansToUnits, unitsToRadians } from '../../ui/format';
-import { heading } from '../../ui/localized';
-import { getUnits, onPreferencesChange } from '../../ui/preferences';
-import { parseRotationText } from '../../ui/paste-parse';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { choice, defineState, quaternion } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, uid } from '../../ui/shell/dom';
+import { formatAngle, formatNumber, radiansToUnits, unitsToRadians } from '../../ui/format/format';
+import { heading } from '../../ui/shell/localized';
+import { getUnits, onPreferencesChange } from '../../ui/shell/preferences';
+import { parseRotationText } from '../../ui/format/paste-parse';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { choice, defineState, quaternion } from '../../ui/demo/url-state';
 import { Choice, conventionChoice } from '../../ui/widgets/controls';
 import { NumberFields } from '../../ui/widgets/number-fields';
 import { MatrixReadout } from '../../ui/widgets/readouts';

@@ -1,10 +1,11 @@
 /**
- * Slide 24, "Quatérnios unitários e rotações": a point v rotates as p′ = r p r⁻¹ with p = ⟨0, v⟩.
+ * "Quatérnios unitários e rotações": a point v rotates as p′ = r p r⁻¹ with p = ⟨0, v⟩.
  * The demo computes the sandwich in two steps with their values: r p (whose scalar part is not 0,
  * so not a point), then (r p) r⁻¹ (scalar part back to 0: the rotated point). The point moves on
  * its circle about the axis as the applied fraction of the angle grows; a switch shows the usual
  * mistake, r⁻¹ p r, turning the other way.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import {
@@ -18,22 +19,26 @@ import {
 import { MeshRenderer } from '../../gl/renderer';
 import { conjugate, hamilton, mat3FromQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
 import { greatCircleRotation } from '../../math/sphere';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatAngle, formatNumber, formatQuaternion, formatTuple } from '../../ui/format';
-import { heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, boolean, defineState, direction, number, vector3 } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import {
+  formatAngle,
+  formatNumber,
+  formatQuaternionPair,
+  formatTuple,
+} from '../../ui/format/format';
+import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, boolean, defineState, direction, number, vector3 } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
-import { ProgressPlayer } from '../../ui/progress-player';
+import { ProgressPlayer } from '../../ui/widgets/progress-player';
 import { Toggle } from '../../ui/widgets/controls';
 import { NumberFields } from '../../ui/widgets/number-fields';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const POINT_LIMIT = 3;
 const AXIS_REACH = 2.2;
 const POINT: Color = [0.96, 0.52, 0.12];
@@ -48,7 +53,7 @@ const LABEL_LIFT = 0.22;
 
 const STATE = defineState({
   axis: direction({ default: [0.3, 0.4, 0.866] }),
-  angle: angle({ default: deg(120), min: -2 * Math.PI, max: 2 * Math.PI }),
+  angle: angle({ default: degToRad(120), min: -2 * Math.PI, max: 2 * Math.PI }),
   v: vector3({ default: [1.2, 0, 0.3], min: -POINT_LIMIT, max: POINT_LIMIT }),
   t: number({ default: 1, min: 0, max: 1 }),
   wrong: boolean({ default: false }),
@@ -149,7 +154,7 @@ mountSlide((context) => {
         renderer?.dispose();
       },
     },
-    { azimuth: deg(-35), elevation: deg(22), distance: 7, target: [0, 0, 0] },
+    { azimuth: degToRad(-35), elevation: degToRad(22), distance: 7, target: [0, 0, 0] },
   );
 
   /** The circle of the point about the axis (faint, dashed), the arc travelled, and the radii. */
@@ -369,13 +374,13 @@ mountSlide((context) => {
     names.p.textContent = 'p = ⟨0, v⟩';
     names.rp.textContent = product;
     names.result.textContent = values.wrong ? '(r⁻¹ p) r' : '(r p) r⁻¹';
-    rows.r.textContent = formatQuaternion(r, 4);
-    rows.inverse.textContent = formatQuaternion(rInverse, 4);
-    rows.p.textContent = formatQuaternion(p, 4);
-    rows.rp.textContent = formatQuaternion(rp, 4);
+    rows.r.textContent = formatQuaternionPair(r, 4);
+    rows.inverse.textContent = formatQuaternionPair(rInverse, 4);
+    rows.p.textContent = formatQuaternionPair(p, 4);
+    rows.rp.textContent = formatQuaternionPair(rp, 4);
     const clean = Float64Array.from(result);
     if (Math.abs(clean[3] as number) < ZERO) clean[3] = 0;
-    rows.result.textContent = formatQuaternion(clean, 4);
+    rows.result.textContent = formatQuaternionPair(clean, 4);
     notes.r.textContent = t(
       {
         pt: '⟨cos(θ/2), a sin(θ/2)⟩ com θ/2 = {half}',

@@ -1,8 +1,9 @@
 /**
- * Slide 3, "Rotações em 3D": a rotation matrix is orthogonal with determinant 1, and its columns
+ * "Rotações em 3D": a rotation matrix is orthogonal with determinant 1, and its columns
  * are the rotated basis. The reader edits any entry and sees the properties break (the checks turn
  * red, the cube shears or stretches), then repairs it with the nearest rotation.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { mat4 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -13,20 +14,23 @@ import { greatCircleRotation } from '../../math/sphere';
 import { mat3FromEuler } from '../../math/euler';
 import { mat3FromQuat } from '../../math/quat';
 import { randomUnitQuat, seededRandom } from '../../math/random';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatNumber } from '../../ui/format';
-import { actionButton, heading } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
-import { t } from '../../ui/strings';
-import { defineState, vector3 } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatNumber } from '../../ui/format/format';
+import { actionButton, heading } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { t } from '../../ui/shell/strings';
+import { defineState, vector3 } from '../../ui/demo/url-state';
 import { NumberFields } from '../../ui/widgets/number-fields';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 
-const deg = (d: number) => (d * Math.PI) / 180;
-const START = mat3FromEuler(new Float64Array(9), [deg(35), deg(-20), deg(15)], 'ZYX');
+const START = mat3FromEuler(
+  new Float64Array(9),
+  [degToRad(35), degToRad(-20), degToRad(15)],
+  'ZYX',
+);
 const column = (m: ArrayLike<number>, c: number) =>
   [m[3 * c] as number, m[3 * c + 1] as number, m[3 * c + 2] as number] as const;
 const LIMIT = { min: -100, max: 100 };
@@ -107,7 +111,7 @@ mountSlide((context) => {
         for (const arrow of arrows) arrow.dispose();
       },
     },
-    { azimuth: deg(-40), elevation: deg(24), distance: 7.5, target: [0, 0, 0] },
+    { azimuth: degToRad(-40), elevation: degToRad(24), distance: 7.5, target: [0, 0, 0] },
   );
   const columnLabels: StageLabel[] = [0, 1, 2].map((i) => ({
     text: `c${'₁₂₃'[i]}`,

@@ -1,11 +1,12 @@
 /**
- * Slide 8, "Ordem das rotações": the same three turns read about the fixed world axes (extrinsic)
+ * "Ordem das rotações": the same three turns read about the fixed world axes (extrinsic)
  * or about the axes that move with the body (intrinsic). The animation applies the turns one after
  * another; the world/body switch works at any moment, and the model jumps to the pose the other
  * reading gives at that point. The turn under way is drawn about its axis, labelled; the readouts
  * give the pose now and where each reading ends, and a button shows that the body reading is the
  * world reading of the turns in reverse order.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { mat3FromQuat } from '../../math/quat';
 import {
@@ -15,24 +16,24 @@ import {
   type AxisFrame,
 } from '../../math/sequence';
 import { type AxisIndex } from '../../math/euler';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { heading, legend } from '../../ui/localized';
-import { createModelStage } from '../../ui/turn-stage';
-import { onPreferencesChange } from '../../ui/preferences';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { heading, legend } from '../../ui/shell/localized';
+import { createTurnStage } from '../../ui/scene/turn-stage';
+import { onPreferencesChange } from '../../ui/shell/preferences';
 import {
   currentTurn,
   MODEL_KINDS,
   modelChoice,
   presetRow,
-  progressPlayer,
+  savedStepPlayer,
   turnCue,
   turnWords,
-} from '../../ui/sequence-demo';
-import { rotationSequence, type Sequence } from '../../ui/sequence-state';
-import { mountSlide } from '../../ui/shell';
-import { t, type Bilingual } from '../../ui/strings';
-import { choice, defineState, number } from '../../ui/url-state';
+} from '../../ui/scene/sequence-demo';
+import { rotationSequence, type Sequence } from '../../ui/demo/sequence-state';
+import { mountSlide } from '../../ui/shell/shell';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { choice, defineState, number } from '../../ui/demo/url-state';
 import { FrameSwitch } from '../../ui/widgets/frame-switch';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 import { SequenceEditor } from '../../ui/widgets/sequence-editor';
@@ -43,9 +44,8 @@ import {
   SequenceReadout,
 } from '../../ui/widgets/sequence-readout';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const STEPS = 3;
-const turn = (axis: AxisIndex, degrees: number) => ({ axis, angleInRadians: deg(degrees) });
+const turn = (axis: AxisIndex, degrees: number) => ({ axis, angleInRadians: degToRad(degrees) });
 const AIRPLANE: Sequence = [turn(2, 90), turn(1, -30), turn(0, 45)];
 
 const STATE = defineState({
@@ -64,14 +64,14 @@ mountSlide((context) => {
   const url = bindUrlState(STATE, context);
   const values = url.values;
 
-  const view = createModelStage(context.stage, {
+  const view = createTurnStage(context.stage, {
     label: {
       pt: 'Um modelo girado por três giros seguidos, com os eixos fixos do mundo (linhas finas) e os eixos do próprio corpo (setas); o eixo do giro em curso aparece como uma seta grossa com um anel.',
       en: 'A model turned by three turns in a row, with the fixed world axes (thin lines) and the body’s own axes (arrows); the axis of the turn under way shows as a thick arrow with a ring.',
     },
     positions: [[0, 0, 0]],
     model: values.model,
-    camera: { azimuth: deg(-38), elevation: deg(24), distance: 7.4, target: [0, 0, 0] },
+    camera: { azimuth: degToRad(-38), elevation: degToRad(24), distance: 7.4, target: [0, 0, 0] },
     reach: 1.7,
     titleHeight: -1.25,
     bodyAxes: true,
@@ -218,7 +218,7 @@ mountSlide((context) => {
     rows: STEPS,
     allowEmpty: false,
     steps: values.s,
-    maxRadians: deg(360),
+    maxRadians: degToRad(360),
     rowLabel: (i) => ({ pt: `${i + 1}º giro`, en: `Turn ${i + 1}` }),
     onChange: (steps) => {
       values.s = steps;
@@ -229,7 +229,7 @@ mountSlide((context) => {
   // A link may hold fewer than three turns: the editor fills the rest, and that is the state.
   values.s = editor.steps;
 
-  const player = progressPlayer(url, STEPS, render);
+  const player = savedStepPlayer(url, STEPS, render);
 
   const reverse = h('button', { type: 'button', className: 'reverse' });
   const renderReverse = () =>

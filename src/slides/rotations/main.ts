@@ -1,36 +1,36 @@
 /**
- * Slide 1, "Rotações": an articulated arm of three joints, each with its own angle, and a camera
+ * "Rotações": an articulated arm of three joints, each with its own angle, and a camera
  * that orbits it. Every link is placed by the composition of the rotations below it.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
 import { rotateVec3 } from '../../math/quat';
 import { wrapAngle } from '../../math/euler';
 import { MeshRenderer } from '../../gl/renderer';
-import { h } from '../../ui/dom';
-import { formatNumber } from '../../ui/format';
-import { heading, legend } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { mountSlide } from '../../ui/shell';
-import { axisLabels, createStage } from '../../ui/stage';
-import { t } from '../../ui/strings';
-import { angle, boolean, defineState } from '../../ui/url-state';
-import { bindUrlState } from '../../ui/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatNumber } from '../../ui/format/format';
+import { heading, legend } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { mountSlide } from '../../ui/shell/shell';
+import { axisLabels, createStage } from '../../ui/scene/stage';
+import { t } from '../../ui/shell/strings';
+import { angle, boolean, defineState } from '../../ui/demo/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { PlayPause, Toggle } from '../../ui/widgets/controls';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 import { armMeshes, armPose, FINGER_LENGTH } from './arm';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 /** Where the world's axes stand, on the floor beside the arm. */
 const WORLD_AXES_AT = [-1.1, -1.3, 0] as const;
 
 const STATE = defineState({
-  j1: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
-  j2: angle({ default: deg(-40), min: deg(-90), max: deg(90) }),
-  j3: angle({ default: deg(60), min: deg(-150), max: deg(150) }),
-  az: angle({ default: deg(-35), min: -Math.PI, max: Math.PI }),
-  el: angle({ default: deg(25), min: deg(-85), max: deg(85) }),
+  j1: angle({ default: degToRad(30), min: -Math.PI, max: Math.PI }),
+  j2: angle({ default: degToRad(-40), min: degToRad(-90), max: degToRad(90) }),
+  j3: angle({ default: degToRad(60), min: degToRad(-150), max: degToRad(150) }),
+  az: angle({ default: degToRad(-35), min: -Math.PI, max: Math.PI }),
+  el: angle({ default: degToRad(25), min: degToRad(-85), max: degToRad(85) }),
   frames: boolean({ default: true }),
 });
 
@@ -132,16 +132,16 @@ mountSlide((context) => {
     new AngleSlider({
       label: { pt: 'Junta 2: ombro (em torno do seu y)', en: 'Joint 2: shoulder (about its y)' },
       axis: 'y',
-      minRadians: deg(-90),
-      maxRadians: deg(90),
+      minRadians: degToRad(-90),
+      maxRadians: degToRad(90),
       valueRadians: values.j2,
       onInput: (v) => ((values.j2 = v), changed()),
     }),
     new AngleSlider({
       label: { pt: 'Junta 3: cotovelo (em torno do seu y)', en: 'Joint 3: elbow (about its y)' },
       axis: 'y',
-      minRadians: deg(-150),
-      maxRadians: deg(150),
+      minRadians: degToRad(-150),
+      maxRadians: degToRad(150),
       valueRadians: values.j3,
       onInput: (v) => ((values.j3 = v), changed()),
     }),
@@ -160,8 +160,8 @@ mountSlide((context) => {
     }),
     new AngleSlider({
       label: { pt: 'Câmera: elevação', en: 'Camera: elevation' },
-      minRadians: deg(-85),
-      maxRadians: deg(85),
+      minRadians: degToRad(-85),
+      maxRadians: degToRad(85),
       valueRadians: values.el,
       onInput: (v) => {
         values.el = v;
@@ -195,9 +195,15 @@ mountSlide((context) => {
   const step = (time: number) => {
     if (!start) start = time;
     const s = (time - start) / 1000;
-    values.j1 = wrapAngle(from.j1 + deg(40) * Math.sin(0.6 * s));
-    values.j2 = Math.max(deg(-90), Math.min(deg(90), from.j2 + deg(25) * Math.sin(0.9 * s)));
-    values.j3 = Math.max(deg(-150), Math.min(deg(150), from.j3 + deg(35) * Math.sin(1.3 * s)));
+    values.j1 = wrapAngle(from.j1 + degToRad(40) * Math.sin(0.6 * s));
+    values.j2 = Math.max(
+      degToRad(-90),
+      Math.min(degToRad(90), from.j2 + degToRad(25) * Math.sin(0.9 * s)),
+    );
+    values.j3 = Math.max(
+      degToRad(-150),
+      Math.min(degToRad(150), from.j3 + degToRad(35) * Math.sin(1.3 * s)),
+    );
     sliders[0]?.set(values.j1);
     sliders[1]?.set(values.j2);
     sliders[2]?.set(values.j3);

@@ -1,9 +1,10 @@
 /**
- * Slide 17, "Rotações na esfera": the shortest way from P to P′ on a sphere is the arc of the great
+ * "Rotações na esfera": the shortest way from P to P′ on a sphere is the arc of the great
  * circle through them, and turning about that circle's normal n = P × P′ / |P × P′| by the angle
  * between them carries P to P′. The reader drags P and P′ (or sets their longitude and latitude);
  * the arc, the axis and the angle are drawn, and the model inside turns by that rotation.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { vec3 } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -20,14 +21,14 @@ import {
 import { MeshRenderer } from '../../gl/renderer';
 import { axisAngleFromQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
 import { greatCircleRotation, longitudeLatitudeFromPoint } from '../../math/sphere';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, readoutLine } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { formatVector } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
-import { directionAt, SpherePicker, SpherePointSliders } from '../../ui/sphere-picker';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, readoutLine } from '../../ui/shell/dom';
+import { formatAngle, formatNumber } from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { formatVector } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
+import { directionAt, SpherePicker, SpherePointSliders } from '../../ui/pointer/sphere-picker';
 import {
   AXIS_ARROW,
   GlassSphere,
@@ -35,16 +36,15 @@ import {
   HIGHLIGHT,
   Marker,
   scaled,
-} from '../../ui/sphere-scene';
-import { axisLabels, createStage, type StageLabel } from '../../ui/stage';
-import { t } from '../../ui/strings';
-import { angle, choice, defineState, number } from '../../ui/url-state';
+} from '../../ui/scene/sphere-scene';
+import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { t } from '../../ui/shell/strings';
+import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { Choice } from '../../ui/widgets/controls';
-import { ProgressPlayer } from '../../ui/progress-player';
+import { ProgressPlayer } from '../../ui/widgets/progress-player';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const RADIUS = 1.5;
 /** Below this |P × P′| the great circle, and so the axis, is not defined. */
 const PARALLEL = 1e-9;
@@ -52,16 +52,16 @@ const SECONDS = 2.2;
 const MODELS = ['cube', 'airplane'] as const;
 
 const STATE = defineState({
-  lon1: angle({ default: deg(10), min: -Math.PI, max: Math.PI }),
-  lat1: angle({ default: deg(-15), min: -Math.PI / 2, max: Math.PI / 2 }),
-  lon2: angle({ default: deg(120), min: -Math.PI, max: Math.PI }),
-  lat2: angle({ default: deg(40), min: -Math.PI / 2, max: Math.PI / 2 }),
+  lon1: angle({ default: degToRad(10), min: -Math.PI, max: Math.PI }),
+  lat1: angle({ default: degToRad(-15), min: -Math.PI / 2, max: Math.PI / 2 }),
+  lon2: angle({ default: degToRad(120), min: -Math.PI, max: Math.PI }),
+  lat2: angle({ default: degToRad(40), min: -Math.PI / 2, max: Math.PI / 2 }),
   t: number({ default: 1, min: 0, max: 1, step: 0.01 }),
   model: choice(MODELS, 'cube'),
 });
 
 /** A dragged point's angles, rounded to 0.1° so that a copied link gives the same numbers. */
-const tenth = (radians: number) => deg(Math.round((radians * 1800) / Math.PI) / 10);
+const tenth = (radians: number) => degToRad(Math.round((radians * 1800) / Math.PI) / 10);
 
 mountSlide((context) => {
   const url = bindUrlState(STATE, context);
@@ -118,7 +118,7 @@ mountSlide((context) => {
     builtFor = key;
     arc?.dispose();
     radii?.dispose();
-    const steps = Math.max(2, Math.ceil(theta / deg(3)));
+    const steps = Math.max(2, Math.ceil(theta / degToRad(3)));
     const step = new Float64Array(4);
     const points: Vec3[] = [];
     const at = new Float64Array(3);
@@ -193,7 +193,7 @@ mountSlide((context) => {
           mesh?.dispose();
       },
     },
-    { azimuth: deg(-25), elevation: deg(22), distance: 7.4, target: [0, 0, 0] },
+    { azimuth: degToRad(-25), elevation: degToRad(22), distance: 7.4, target: [0, 0, 0] },
   );
 
   const arcMiddle = new Float64Array(3);

@@ -1,5 +1,5 @@
 /**
- * Slide 27, "Esferas": someone walking on a big sphere has two directions to go (forward/back,
+ * "Esferas": someone walking on a big sphere has two directions to go (forward/back,
  * left/right), sees no pole and no latitude, and yet comes home by walking straight on. The
  * walker's pose is a rotation (its frame x′ forward, y′ left, z′ up is a rotation matrix, and a
  * quaternion), and every step is a rotation of it about one of its own axes: the idea the next
@@ -8,6 +8,7 @@
  * State in the URL: the pose, the start, the step and turn sizes, the distance walked and the turns
  * made (the readouts follow from them alone); the trail drawn on the sphere starts afresh on reload.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { mat4, type ReadonlyQuat } from 'gl-matrix';
 import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
@@ -25,13 +26,13 @@ import {
 import { MeshRenderer } from '../../gl/renderer';
 import { conjugate, dot4, hamilton, mat3FromQuat, rotateVec3, sameRotation } from '../../math/quat';
 import { greatCircleRotation, pointFromLongitudeLatitude } from '../../math/sphere';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, readoutLine } from '../../ui/dom';
-import { formatAngle } from '../../ui/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/localized';
-import { onPreferencesChange } from '../../ui/preferences';
-import { formatVector } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, readoutLine } from '../../ui/shell/dom';
+import { formatAngle } from '../../ui/format/format';
+import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { formatVector } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
 import {
   AXIS_ARROW,
   drawTranslucent,
@@ -40,10 +41,10 @@ import {
   HIGHLIGHT,
   Marker,
   scaled,
-} from '../../ui/sphere-scene';
-import { createStage, type StageLabel } from '../../ui/stage';
-import { t, type Bilingual } from '../../ui/strings';
-import { angle, boolean, choice, defineState, quaternion } from '../../ui/url-state';
+} from '../../ui/scene/sphere-scene';
+import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { t, type Bilingual } from '../../ui/shell/strings';
+import { angle, boolean, choice, defineState, quaternion } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Choice, prefersReducedMotion, Toggle } from '../../ui/widgets/controls';
 import { MatrixReadout, QuaternionReadout } from '../../ui/widgets/readouts';
@@ -56,22 +57,21 @@ import {
   moveAxis,
   pathOfMove,
   poseFromFrame,
-  wrapAngle,
+  principalAngle,
   type MoveKind,
 } from './walk';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const RADIUS = 1.5;
 /** The trail gets a point every 4° of arc at most, and keeps the last 400 (5 sides: 4000 triangles). */
-const TRAIL_SPACING = deg(4);
+const TRAIL_SPACING = degToRad(4);
 const TRAIL_POINTS = 400;
 /** The renderer's own light (toward it), turned with the scene when the view follows the walker. */
 const LIGHT: Vec3 = [0.55, 0.3, 0.78];
 const MAX_TURN = 1e7;
 
 /** Longitude −25°, latitude 30°, facing north: in front of the camera, 60° short of the north point. */
-const HOME_LONGITUDE = deg(-25);
-const HOME_LATITUDE = deg(30);
+const HOME_LONGITUDE = degToRad(-25);
+const HOME_LATITUDE = degToRad(30);
 const DEFAULT_POSE = poseFromFrame(
   pointFromLongitudeLatitude(new Float64Array(3), HOME_LONGITUDE, HOME_LATITUDE + Math.PI / 2),
   pointFromLongitudeLatitude(new Float64Array(3), HOME_LONGITUDE, HOME_LATITUDE),
@@ -85,14 +85,14 @@ const PLANE_GRID: Color = [0.36, 0.52, 0.72];
 
 /** Where the walker stays on screen when the view follows it: near the top, facing away. */
 const FOLLOW_POSE = poseFromFrame(
-  pointFromLongitudeLatitude(new Float64Array(3), deg(-75), deg(40) + Math.PI / 2),
-  pointFromLongitudeLatitude(new Float64Array(3), deg(-75), deg(40)),
+  pointFromLongitudeLatitude(new Float64Array(3), degToRad(-75), degToRad(40) + Math.PI / 2),
+  pointFromLongitudeLatitude(new Float64Array(3), degToRad(-75), degToRad(40)),
 );
 
 const VIEWS = ['sphere', 'walker'] as const;
 const STATE = defineState({
-  step: angle({ default: deg(15), min: deg(1), max: deg(180) }),
-  turn: angle({ default: deg(90), min: deg(1), max: deg(180) }),
+  step: angle({ default: degToRad(15), min: degToRad(1), max: degToRad(180) }),
+  turn: angle({ default: degToRad(90), min: degToRad(1), max: degToRad(180) }),
   q: quaternion({ default: DEFAULT_POSE, decimals: 9 }),
   home: quaternion({ default: DEFAULT_POSE, decimals: 9 }),
   walked: angle({ default: 0, min: 0, max: MAX_TURN }),
@@ -328,7 +328,7 @@ mountSlide((context) => {
         trailMesh = undefined;
       },
     },
-    { azimuth: deg(-75), elevation: deg(18), distance: 7.2, target: [0, 0, 0] },
+    { azimuth: degToRad(-75), elevation: degToRad(18), distance: 7.2, target: [0, 0, 0] },
     {
       hint: {
         pt: 'Com o foco na cena (clique nela ou use Tab): ↑ W frente, ↓ S trás, ← A e → D viram, Q e E dão um passo de lado. Arrastar gira a câmera. O rastro recomeça ao recarregar a página.',
@@ -405,8 +405,8 @@ mountSlide((context) => {
   };
   const stepSlider = new AngleSlider({
     label: { pt: 'Tamanho do passo s', en: 'Step size s' },
-    minRadians: deg(1),
-    maxRadians: deg(180),
+    minRadians: degToRad(1),
+    maxRadians: degToRad(180),
     valueRadians: values.step,
     onInput: (radians) => {
       values.step = radians;
@@ -415,8 +415,8 @@ mountSlide((context) => {
   });
   const turnSlider = new AngleSlider({
     label: { pt: 'Ângulo de cada giro a', en: 'Angle of each turn a' },
-    minRadians: deg(1),
-    maxRadians: deg(180),
+    minRadians: degToRad(1),
+    maxRadians: degToRad(180),
     valueRadians: values.turn,
     onInput: (radians) => {
       values.turn = radians;
@@ -585,7 +585,7 @@ mountSlide((context) => {
     const start = frameAxis(new Float64Array(3), home, 2);
     const back = arcBetween(position, start);
     const psi = headingFromStart(pose, home);
-    const sphereShare = psi === null ? null : wrapAngle(psi - values.turned);
+    const sphereShare = psi === null ? null : principalAngle(psi - values.turned);
     const rotationBack = sameRotation(pose, home, 1e-6);
     const horizontal = Math.hypot(position[0] as number, position[1] as number);
     const latitude = Math.atan2(position[2] as number, horizontal);

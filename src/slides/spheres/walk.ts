@@ -104,7 +104,7 @@ export function arcBetween(a: ReadonlyVec3, b: ReadonlyVec3): number {
 }
 
 /** x wrapped into (−π, π]. */
-export function wrapAngle(x: number): number {
+export function principalAngle(x: number): number {
   const turns = Math.round(x / (2 * Math.PI));
   let y = x - turns * 2 * Math.PI;
   if (y <= -Math.PI) y += 2 * Math.PI;
@@ -144,7 +144,7 @@ export function headingFromStart(pose: ReadonlyQuat, start: ReadonlyQuat): numbe
   hamilton(carried, carried, start);
   // (T start)⁻¹ pose: a turn about the walker's up axis z′ alone (both frames share z′).
   hamilton(difference, conjugate(difference, carried), pose);
-  return wrapAngle(2 * Math.atan2(difference[2] as number, difference[3] as number));
+  return principalAngle(2 * Math.atan2(difference[2] as number, difference[3] as number));
 }
 
 /**

@@ -1,38 +1,38 @@
 /**
- * Slide 20, "Quatérnios unitários": the quaternions with |q| = 1 form S³, a three-dimensional
+ * "Quatérnios unitários": the quaternions with |q| = 1 form S³, a three-dimensional
  * "surface" in 4D. Two rotations p and q (axis and angle each) are two points of S³; their 4D
  * angle φ, from p·q = |p||q| cos φ, is half the 3D angle of the rotation that takes one
  * orientation to the other (measured to the nearer of ±q, which are one orientation). The plane of
  * p and q cuts S³ in a great circle, drawn flat beside the two airplanes.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { angle4D, rotationAngleBetween } from '../../math/sphere';
 import { conjugate, dot4, hamilton, quatFromAxisAngle, quatLength } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo-state';
-import { h, svg } from '../../ui/dom';
-import { formatAngle, formatNumber } from '../../ui/format';
-import { heading } from '../../ui/localized';
-import { createModelStage } from '../../ui/model-stage';
-import { onPreferencesChange } from '../../ui/preferences';
-import { formatQuaternion } from '../../ui/quaternion-text';
-import { mountSlide } from '../../ui/shell';
-import { directionAt, SpherePointSliders } from '../../ui/sphere-picker';
-import { t } from '../../ui/strings';
-import { angle, boolean, defineState } from '../../ui/url-state';
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h, svg } from '../../ui/shell/dom';
+import { formatAngle, formatNumber } from '../../ui/format/format';
+import { heading } from '../../ui/shell/localized';
+import { createModelStage } from '../../ui/scene/model-stage';
+import { onPreferencesChange } from '../../ui/shell/preferences';
+import { formatQuaternion } from '../../ui/format/quaternion-text';
+import { mountSlide } from '../../ui/shell/shell';
+import { directionAt, SpherePointSliders } from '../../ui/pointer/sphere-picker';
+import { t } from '../../ui/shell/strings';
+import { angle, boolean, defineState } from '../../ui/demo/url-state';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { Toggle } from '../../ui/widgets/controls';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 
-const deg = (d: number) => (d * Math.PI) / 180;
 const TURN = 2 * Math.PI;
 
 const STATE = defineState({
   plon: angle({ default: 0, min: -Math.PI, max: Math.PI }),
-  plat: angle({ default: deg(90), min: -Math.PI / 2, max: Math.PI / 2 }),
-  pa: angle({ default: deg(60), min: -TURN, max: TURN }),
-  qlon: angle({ default: deg(30), min: -Math.PI, max: Math.PI }),
-  qlat: angle({ default: deg(20), min: -Math.PI / 2, max: Math.PI / 2 }),
-  qa: angle({ default: deg(150), min: -TURN, max: TURN }),
+  plat: angle({ default: degToRad(90), min: -Math.PI / 2, max: Math.PI / 2 }),
+  pa: angle({ default: degToRad(60), min: -TURN, max: TURN }),
+  qlon: angle({ default: degToRad(30), min: -Math.PI, max: Math.PI }),
+  qlat: angle({ default: degToRad(20), min: -Math.PI / 2, max: Math.PI / 2 }),
+  qa: angle({ default: degToRad(150), min: -TURN, max: TURN }),
   neg: boolean({ default: false }),
 });
 

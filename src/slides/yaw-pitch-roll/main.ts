@@ -1,24 +1,23 @@
 /**
- * Slide 9, "Guinada, arfagem e rolagem": the airplane's three axes and the gimbal that realises an
+ * "Guinada, arfagem e rolagem": the airplane's three axes and the gimbal that realises an
  * Euler sequence, three nested rings, each in its axis's colour (X red, Y green, Z blue: for the
  * aircraft sequence ZYX yaw is blue and roll red, the other way round from the lecture's figure,
  * which colours them RGB = yaw, pitch, roll). Every ring turns by dragging it, by its slider or by the slider's keys; any of the 12
  * intrinsic sequences can be mounted.
  */
+import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { rotateVec3 } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo-state';
-import { h } from '../../ui/dom';
-import { formatNumber } from '../../ui/format';
-import { GimbalDemo, gimbalFields } from '../../ui/gimbal-demo';
-import { mountSlide } from '../../ui/shell';
-import { t } from '../../ui/strings';
-import { defineState } from '../../ui/url-state';
-
-const deg = (d: number) => (d * Math.PI) / 180;
+import { bindUrlState } from '../../ui/demo/demo-state';
+import { h } from '../../ui/shell/dom';
+import { formatNumber } from '../../ui/format/format';
+import { GimbalDemo, gimbalFields } from '../../ui/scene/gimbal-demo';
+import { mountSlide } from '../../ui/shell/shell';
+import { t } from '../../ui/shell/strings';
+import { defineState } from '../../ui/demo/url-state';
 
 const STATE = defineState(
-  gimbalFields({ seq: 'ZYX', alpha: deg(30), beta: deg(-20), gamma: deg(15) }),
+  gimbalFields({ seq: 'ZYX', alpha: degToRad(30), beta: degToRad(-20), gamma: degToRad(15) }),
 );
 
 mountSlide((context) => {

@@ -3,16 +3,16 @@
  * radians), kept in step. The slider is a native range input, so it has the ARIA slider role,
  * arrow/PageUp/PageDown/Home/End keys and touch for free; its spoken value carries the unit.
  */
-import { h, uid } from '../dom';
+import { h, uid } from '../shell/dom';
 import {
   formatAngle,
   formatNumber,
   parseTypedAngle,
   radiansToUnits,
   unitsToRadians,
-} from '../format';
-import { getUnits, onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+} from '../format/format';
+import { getUnits, onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 import { angleRefusal } from './typed-input';
 
 export interface AngleSliderOptions {

@@ -4,17 +4,17 @@
  * and only if its text changed; a bad entry is refused with a message under its row.
  */
 import { complexAbs, complexArg, complexFromPolar } from '../../math/complex';
-import type { Complex } from '../complex-text';
-import { h, uid } from '../dom';
+import type { Complex } from '../format/complex-text';
+import { h, uid } from '../shell/dom';
 import {
   formatAngle,
   formatNumber,
   parseTypedAngle,
   parseTypedNumber,
   radiansToUnits,
-} from '../format';
-import { getUnits, onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+} from '../format/format';
+import { getUnits, onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 import { withSuperscripts } from './complex-readouts';
 import { angleRefusal, numberRefusal } from './typed-input';
 

@@ -26,11 +26,11 @@ import {
   visibleBounds,
   type PlaneView,
 } from '../../gl/plane-view';
-import { formatComplex, type Complex } from '../complex-text';
-import { h, uid } from '../dom';
-import { formatNumber } from '../format';
-import { getLanguage, onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { formatComplex, type Complex } from '../format/complex-text';
+import { h, uid } from '../shell/dom';
+import { formatNumber } from '../format/format';
+import { getLanguage, onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 
 export type { Complex };
 

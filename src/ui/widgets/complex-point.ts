@@ -3,10 +3,10 @@
  * fields to type it in. Dragged values are rounded to hundredths and typed ones to the URL's four
  * decimals, so what is shown is what a copied link reopens.
  */
-import { snapComplex, type Complex } from '../complex-text';
-import { h } from '../dom';
-import { t, type Bilingual } from '../strings';
-import { onPreferencesChange } from '../preferences';
+import { snapComplex, type Complex } from '../format/complex-text';
+import { h } from '../shell/dom';
+import { t, type Bilingual } from '../shell/strings';
+import { onPreferencesChange } from '../shell/preferences';
 import { ComplexFields } from './complex-fields';
 import { TONES, type ComplexPlane, type PlaneHandle } from './complex-plane';
 import { withSuperscripts } from './complex-readouts';

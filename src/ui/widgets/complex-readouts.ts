@@ -3,12 +3,12 @@
  * numbers (HTML: there is no KaTeX at run time), and angle sums that say when they wrapped.
  */
 import { wrapAngle } from '../../math/euler';
-import type { Complex } from '../complex-text';
-import { formatComplex } from '../complex-text';
-import { h } from '../dom';
-import { formatAngle, formatNumber } from '../format';
-import { getUnits } from '../preferences';
-import { t } from '../strings';
+import type { Complex } from '../format/complex-text';
+import { formatComplex } from '../format/complex-text';
+import { h } from '../shell/dom';
+import { formatAngle, formatNumber } from '../format/format';
+import { getUnits } from '../shell/preferences';
+import { t } from '../shell/strings';
 
 type Part = Node | string;
 

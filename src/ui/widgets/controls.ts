@@ -1,8 +1,8 @@
 /** Toggles and the play/pause button, as real buttons with aria-pressed. */
 import { EULER_SEQUENCES, isIntrinsic, type EulerSequence } from '../../math/euler';
-import { h } from '../dom';
-import { onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { h } from '../shell/dom';
+import { onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 
 export class Toggle {
   readonly element: HTMLButtonElement;

@@ -3,9 +3,9 @@
  * is read, the fixed world axes (extrinsic) or the body's moving axes (intrinsic).
  */
 import type { AxisFrame } from '../../math/sequence';
-import { h } from '../dom';
-import { onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { h } from '../shell/dom';
+import { onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 
 const LABELS: Record<AxisFrame, Bilingual> = {
   world: { pt: 'Eixos do mundo (fixos)', en: 'World axes (fixed)' },

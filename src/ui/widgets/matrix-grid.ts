@@ -2,7 +2,7 @@
  * A 3×3 matrix drawn between brackets, as on paper: entries are given row by row as text, so the
  * same grid shows numbers (MatrixReadout) and formulas (the symbolic Euler products).
  */
-import { h } from '../dom';
+import { h } from '../shell/dom';
 
 export class MatrixGrid {
   readonly element: HTMLElement;

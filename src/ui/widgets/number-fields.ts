@@ -2,10 +2,10 @@
  * A group of number fields (a vector, a matrix, a quaternion) with one shared error line. The group
  * commits as a whole: on Enter, or when focus leaves the group, and only if its text changed.
  */
-import { h, uid } from '../dom';
-import { formatNumber, parseTypedAngle, parseTypedNumber } from '../format';
-import { onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { h, uid } from '../shell/dom';
+import { formatNumber, parseTypedAngle, parseTypedNumber } from '../format/format';
+import { onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 import { angleRefusal, numberRefusal } from './typed-input';
 
 export class NumberFields {

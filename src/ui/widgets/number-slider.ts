@@ -3,10 +3,10 @@
  * field side by side, kept in step, like AngleSlider but without units. Bad input gets a message at
  * the field; an out-of-range number is clamped and says so.
  */
-import { h, uid } from '../dom';
-import { formatNumber, parseTypedNumber } from '../format';
-import { onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { h, uid } from '../shell/dom';
+import { formatNumber, parseTypedNumber } from '../format/format';
+import { onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 
 export interface NumberSliderOptions {
   readonly label: Bilingual;

@@ -6,10 +6,10 @@
  */
 import type { quat } from 'gl-matrix';
 import { quatFromEuler } from '../../math/euler';
-import { h } from '../dom';
-import { legend } from '../localized';
-import type { Bilingual } from '../strings';
-import { angle } from '../url-state';
+import { h } from '../shell/dom';
+import { legend } from '../shell/localized';
+import type { Bilingual } from '../shell/strings';
+import { angle } from '../demo/url-state';
 import { AngleSlider } from './angle-slider';
 
 /** Yaw, pitch, roll in radians. */

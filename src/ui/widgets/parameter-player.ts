@@ -4,8 +4,8 @@
  * by itself (a reader who asked for less motion gets none unless they press play), and it runs a
  * requestAnimationFrame loop only while playing.
  */
-import { h } from '../dom';
-import type { Bilingual } from '../strings';
+import { h } from '../shell/dom';
+import type { Bilingual } from '../shell/strings';
 import { PlayPause } from './controls';
 import { NumberSlider } from './number-slider';
 

@@ -4,10 +4,10 @@
  */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import { h } from '../dom';
-import { formatNumber, formatScientific, superscript } from '../format';
-import { getLanguage, onPreferencesChange } from '../preferences';
-import { t } from '../strings';
+import { h } from '../shell/dom';
+import { formatNumber, formatScientific, superscript } from '../format/format';
+import { getLanguage, onPreferencesChange } from '../shell/preferences';
+import { t } from '../shell/strings';
 import type { Plot, PlotOptions } from './plot';
 
 export function createChart(options: PlotOptions): Plot {

@@ -6,7 +6,7 @@
  * The canvas is described for screen readers by a text summary (series, ranges) that follows the
  * data, since a chart alone says nothing to them.
  */
-import type { Bilingual } from '../strings';
+import type { Bilingual } from '../shell/strings';
 
 export interface PlotSeries {
   readonly label: Bilingual;

@@ -2,9 +2,9 @@
  * A plain slider for a position along an animation or a path (t from 0 to `max`), with its value
  * spoken and shown as text the demo chooses ("passo 2 de 3, 40 %"). Angles have AngleSlider.
  */
-import { h, uid } from '../dom';
-import { onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { h, uid } from '../shell/dom';
+import { onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 
 export interface ProgressSliderOptions {
   readonly label: Bilingual;

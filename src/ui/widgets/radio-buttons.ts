@@ -3,9 +3,9 @@
  * labelled groups. Native radios: one Tab stop, arrow keys move the choice, screen readers say
  * "2 of 12". Used where a select would hide the structure (the 12 Euler sequences in two families).
  */
-import { h, uid } from '../dom';
-import { onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { h, uid } from '../shell/dom';
+import { onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 
 export interface RadioGroup<T extends string> {
   readonly label: Bilingual;

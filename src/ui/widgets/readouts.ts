@@ -4,10 +4,10 @@
  */
 import type { ReadonlyMat3, ReadonlyQuat } from 'gl-matrix';
 import { determinant, orthogonalityError } from '../../math/matrix';
-import { h } from '../dom';
-import { formatNumber, formatSmall } from '../format';
-import { onPreferencesChange } from '../preferences';
-import { t } from '../strings';
+import { h } from '../shell/dom';
+import { formatNumber, formatSmall } from '../format/format';
+import { onPreferencesChange } from '../shell/preferences';
+import { t } from '../shell/strings';
 import { MatrixGrid } from './matrix-grid';
 
 /** q = q0 + q1 i + q2 j + q3 k, shown with the scalar first and saying so. */

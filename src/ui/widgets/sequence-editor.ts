@@ -5,10 +5,10 @@
  */
 import type { AxisIndex } from '../../math/euler';
 import type { ElementaryRotation } from '../../math/sequence';
-import { h, uid } from '../dom';
-import { onPreferencesChange } from '../preferences';
-import type { Sequence } from '../sequence-state';
-import { t, type Bilingual } from '../strings';
+import { h, uid } from '../shell/dom';
+import { onPreferencesChange } from '../shell/preferences';
+import type { Sequence } from '../demo/sequence-state';
+import { t, type Bilingual } from '../shell/strings';
 import { AngleSlider } from './angle-slider';
 
 export interface SequenceEditorOptions {

@@ -14,11 +14,11 @@ import {
   type AxisFrame,
 } from '../../math/sequence';
 import { rotationAngleBetween } from '../../math/sphere';
-import { h } from '../dom';
-import { formatAngle, formatNumber, radiansToUnits } from '../format';
-import { getUnits, onPreferencesChange } from '../preferences';
-import type { Sequence } from '../sequence-state';
-import { t, type Bilingual } from '../strings';
+import { h } from '../shell/dom';
+import { formatAngle, formatNumber, radiansToUnits } from '../format/format';
+import { getUnits, onPreferencesChange } from '../shell/preferences';
+import type { Sequence } from '../demo/sequence-state';
+import { t, type Bilingual } from '../shell/strings';
 import { MatrixReadout } from './readouts';
 
 /** An angle as short as it can be: "90°" for whole degrees, else one decimal; "1,571 rad". */
@@ -45,7 +45,7 @@ export function writtenOrder(count: number, frame: AxisFrame): number[] {
 }
 
 /** The product as plain text: "Rx(90°) Ry(90°)", "I" with no turns. */
-export function productText(steps: Sequence, frame: AxisFrame): string {
+export function sequenceProductText(steps: Sequence, frame: AxisFrame): string {
   if (steps.length === 0) return 'I';
   return writtenOrder(steps.length, frame)
     .map((i) => {

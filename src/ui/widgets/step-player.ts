@@ -4,10 +4,10 @@
  * slider to scrub. A frame loop runs only while something moves; with reduced motion asked for,
  * steps jump instead of turning, and play goes one step a second.
  */
-import { h } from '../dom';
-import { formatNumber } from '../format';
-import { onPreferencesChange } from '../preferences';
-import { t, type Bilingual } from '../strings';
+import { h } from '../shell/dom';
+import { formatNumber } from '../format/format';
+import { onPreferencesChange } from '../shell/preferences';
+import { t, type Bilingual } from '../shell/strings';
 import { PlayPause, prefersReducedMotion } from './controls';
 
 export interface StepPlayerOptions {

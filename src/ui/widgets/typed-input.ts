@@ -4,10 +4,10 @@
  * the field saying which, and nothing changes (the other fields keep their values). Angles are read
  * by parseTypedAngle: a number in the reader's units or a multiple of π, up to 1000 turns.
  */
-import { ANGLE_LIMIT_RADIANS, formatCount } from '../format';
-import type { AngleUnits } from '../preferences';
-import { getUnits } from '../preferences';
-import type { Bilingual } from '../strings';
+import { ANGLE_LIMIT_RADIANS, formatCount } from '../format/format';
+import type { AngleUnits } from '../shell/preferences';
+import { getUnits } from '../shell/preferences';
+import type { Bilingual } from '../shell/strings';
 
 /** A number a double cannot hold (parseTypedNumber gave ±∞): 5000 digits, 1e400. */
 export const NUMBER_TOO_LARGE: Bilingual = {

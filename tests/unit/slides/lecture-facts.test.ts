@@ -4,7 +4,7 @@
  * its MathML annotation) must hold.
  */
 import { describe, expect, it } from 'vitest';
-import { readSlideText } from '../../../build/slide-text';
+import { readSlideText } from '../../../vite-plugins/slide-text';
 import { slides } from '../../../src/slides/manifest';
 
 const built = new Map<string, { pt: string; en: string }>();

@@ -15,7 +15,7 @@ import {
   turnKey,
   type Key,
 } from '../../../../src/slides/multi-key-interpolation/keys';
-import { defineState } from '../../../../src/ui/url-state';
+import { defineState } from '../../../../src/ui/demo/url-state';
 
 const state = defineState({ keys: keysField });
 

@@ -8,7 +8,7 @@ import {
   MOVES,
   pathOfMove,
   poseFromFrame,
-  wrapAngle,
+  principalAngle,
   type MoveKind,
 } from '../../../../src/slides/spheres/walk';
 
@@ -119,7 +119,7 @@ describe('holonomy: a loop comes back turned by its area', () => {
     const heading = headingFromStart(pose, START) as number;
     expect(heading).toBeCloseTo(0, 12);
     // ψ − Σ turns ≡ the area enclosed, 4π/8 = π/2 (spherical excess 3·90° − 180°).
-    expect(wrapAngle(heading - deg(270))).toBeCloseTo(Math.PI / 2, 12);
+    expect(principalAngle(heading - deg(270))).toBeCloseTo(Math.PI / 2, 12);
   });
 
   it('a small triangle walked to the right encloses a negative area', () => {
@@ -132,16 +132,16 @@ describe('holonomy: a loop comes back turned by its area', () => {
     expect(arcBetween(frameAxis(v3(), pose, 2), frameAxis(v3(), START, 2))).toBeLessThan(1e-12);
     const excess = 3 * corner - Math.PI;
     const heading = headingFromStart(pose, START) as number;
-    expect(wrapAngle(heading + 3 * (Math.PI - corner))).toBeCloseTo(-excess, 12);
+    expect(principalAngle(heading + 3 * (Math.PI - corner))).toBeCloseTo(-excess, 12);
   });
 });
 
 describe('helpers', () => {
-  it('wrapAngle keeps (−π, π]', () => {
-    expect(wrapAngle(Math.PI)).toBeCloseTo(Math.PI, 15);
-    expect(wrapAngle(-Math.PI)).toBeCloseTo(Math.PI, 15);
-    expect(wrapAngle(deg(370))).toBeCloseTo(deg(10), 14);
-    expect(wrapAngle(deg(-190))).toBeCloseTo(deg(170), 14);
+  it('principalAngle keeps (−π, π]', () => {
+    expect(principalAngle(Math.PI)).toBeCloseTo(Math.PI, 15);
+    expect(principalAngle(-Math.PI)).toBeCloseTo(Math.PI, 15);
+    expect(principalAngle(deg(370))).toBeCloseTo(deg(10), 14);
+    expect(principalAngle(deg(-190))).toBeCloseTo(deg(170), 14);
   });
 
   it('pathOfMove samples a step and none for a turn', () => {

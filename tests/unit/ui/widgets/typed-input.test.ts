@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { parseTypedAngle, parseTypedNumber } from '../../../../src/ui/format';
+import { parseTypedAngle, parseTypedNumber } from '../../../../src/ui/format/format';
 import {
   angleRefusal,
   NUMBER_TOO_LARGE,
