@@ -73,6 +73,8 @@ export interface Field<T> {
   decode(raw: string, key: string): Decoded<T>;
   /** The canonical URL form; a value that is not valid for the field is written as the default. */
   encode(value: T): string;
+  /** A number's or an angle's bounds (radians for an angle), for the controls bound to it. */
+  readonly range?: { readonly min: number; readonly max: number; readonly step?: number };
 }
 
 // Method syntax in `Field` makes it bivariant in T, so any Field<T> fits here.
@@ -278,6 +280,7 @@ function scalarField(
   return {
     type,
     default: fallback,
+    range: step === undefined ? { min: lo, max: hi } : { min: lo, max: hi, step },
     decode(raw, key) {
       const read = readNumber(raw);
       if (!read.ok || (integer && !Number.isInteger(read.value)))
@@ -338,6 +341,7 @@ export function angle(options: { default: number; min?: number; max?: number }):
   return {
     type: 'angle',
     default: fallback,
+    range: { min, max },
     decode(raw, key) {
       const match = ANGLE.exec(raw.trim());
       const read = readNumber(match?.[1] ?? '');

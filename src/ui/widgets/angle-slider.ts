@@ -14,6 +14,8 @@ import {
 import { getUnits, onPreferencesChange } from '../shell/preferences';
 import { t, type Bilingual } from '../shell/strings';
 import { angleRefusal } from './typed-input';
+import type { DemoScope, NumberKey } from '../demo/runtime';
+import type { Schema } from '../demo/url-state';
 
 export interface AngleSliderOptions {
   readonly label: Bilingual;
@@ -153,4 +155,24 @@ export class AngleSlider {
 
 function clamp(value: number, min: number, max: number): number {
   return value < min ? min : value > max ? max : value;
+}
+
+/** An AngleSlider for one of a demo's angle keys: its range and value from the schema, bound to it. */
+export function angleSliderFor<S extends Schema>(
+  demo: DemoScope<S>,
+  key: NumberKey<S>,
+  options: Pick<AngleSliderOptions, 'label' | 'axis'>,
+): AngleSlider {
+  const { min, max } = demo.range(key);
+  return demo.control(
+    key,
+    (value, input) =>
+      new AngleSlider({
+        ...options,
+        minRadians: min,
+        maxRadians: max,
+        valueRadians: value as number,
+        onInput: input as (radians: number) => void,
+      }),
+  );
 }

@@ -3,6 +3,8 @@ import { EULER_SEQUENCES, isIntrinsic, type EulerSequence } from '../../math/eul
 import { h } from '../shell/dom';
 import { onPreferencesChange } from '../shell/preferences';
 import { t, type Bilingual } from '../shell/strings';
+import type { DemoScope } from '../demo/runtime';
+import type { Schema, Values } from '../demo/url-state';
 
 export class Toggle {
   readonly element: HTMLButtonElement;
@@ -39,6 +41,24 @@ export class Toggle {
     this.element.textContent = t(this.label);
     this.element.setAttribute('aria-pressed', String(this.pressed));
   }
+}
+
+/** The demo's boolean keys. */
+type BooleanKey<S extends Schema> = {
+  [K in keyof S]: Values<S>[K] extends boolean ? K : never;
+}[keyof S] &
+  string;
+
+/** A Toggle for one of a demo's boolean keys, bound to it. */
+export function toggleFor<S extends Schema>(
+  demo: DemoScope<S>,
+  key: BooleanKey<S>,
+  label: Bilingual,
+): Toggle {
+  return demo.control(
+    key,
+    (value, input) => new Toggle(label, value as boolean, input as (pressed: boolean) => void),
+  );
 }
 
 /** Whether the reader asked the system for less motion (then nothing plays by itself). */

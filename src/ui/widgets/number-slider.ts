@@ -7,6 +7,8 @@ import { h, uid } from '../shell/dom';
 import { formatNumber, parseTypedNumber } from '../format/format';
 import { onPreferencesChange } from '../shell/preferences';
 import { t, type Bilingual } from '../shell/strings';
+import type { DemoScope, NumberKey } from '../demo/runtime';
+import type { Schema } from '../demo/url-state';
 
 export interface NumberSliderOptions {
   readonly label: Bilingual;
@@ -120,4 +122,25 @@ export class NumberSlider {
 
 function clamp(value: number, min: number, max: number): number {
   return value < min ? min : value > max ? max : value;
+}
+
+/** A NumberSlider for one of a demo's number keys: its range and value from the schema, bound to it. */
+export function numberSliderFor<S extends Schema>(
+  demo: DemoScope<S>,
+  key: NumberKey<S>,
+  options: Pick<NumberSliderOptions, 'label' | 'digits'> & { readonly step?: number },
+): NumberSlider {
+  const { min, max, step } = demo.range(key);
+  return demo.control(
+    key,
+    (value, input) =>
+      new NumberSlider({
+        ...options,
+        min,
+        max,
+        step: options.step ?? step ?? (max - min) / 100,
+        value: value as number,
+        onInput: input as (value: number) => void,
+      }),
+  );
 }
