@@ -6,7 +6,7 @@ import { katexFontPreload } from './vite-plugins/font-preload.ts';
 import { katexTrimmed, slideTextClasses } from './vite-plugins/katex-css.ts';
 import { precacheServiceWorker } from './vite-plugins/precache.ts';
 import { smallPreloadHelper } from './vite-plugins/preload-helper.ts';
-import { slidePages } from './vite-plugins/slide-pages.ts';
+import { slidePages, type ExtraPage } from './vite-plugins/slide-pages.ts';
 import { slides } from './src/slides/manifest.ts';
 
 const root = import.meta.dirname;
@@ -17,28 +17,32 @@ function base(): string {
   return value.endsWith('/') ? value : `${value}/`;
 }
 
-/** Pages kept as HTML files on disk besides the slides, by folder (served at `<folder>/`). */
-const PAGES = ['playground'];
+/** The site's pages in the slide's frame besides the slides. */
+const PLAYGROUND: ExtraPage = {
+  folder: 'playground',
+  script: 'src/playground/main.ts',
+  text: 'src/playground/text.md',
+  title: { pt: 'Playground: o arcball', en: 'Playground: the arcball' },
+  summary: {
+    pt: 'O arcball de Shoemake em tamanho grande: arraste a esfera para girar um cubo, um avião ou o seu próprio modelo OBJ, e leia a orientação como quatérnio, eixo–ângulo e ângulos de Euler.',
+    en: 'Shoemake’s arcball at full size: drag the sphere to turn a cube, an airplane or your own OBJ model, and read the orientation as a quaternion, an axis–angle and Euler angles.',
+  },
+  where: {
+    pt: 'Playground · o arcball do slide “Quatérnios como rotações?”',
+    en: 'Playground · the arcball of the slide “Quaternions as rotations?”',
+  },
+  bodyClass: 'playground-page',
+};
 
-/**
- * In the dev server, `/playground` goes to `/playground/` as a static host would (the page's
- * relative links need the slash); the folder's index.html is then served by Vite itself.
- */
-function trailingSlash(folders: readonly string[]): Plugin {
-  return {
-    name: 'trailing-slash',
-    configureServer(server) {
-      server.middlewares.use((req, res, next) => {
-        const [path = '', query = ''] = (req.url ?? '').split(/\?(.*)/s);
-        const base = server.config.base;
-        if (!folders.some((folder) => path === `${base}${folder}`)) return next();
-        res.statusCode = 301;
-        res.setHeader('Location', `${path}/${query ? `?${query}` : ''}`);
-        res.end();
-      });
-    },
-  };
-}
+/** The smallest slide the runtime allows, built in test builds only (README, "Adding a slide"). */
+const EXAMPLE_SLIDE: ExtraPage = {
+  folder: 'harness/example-slide',
+  script: 'tests/e2e/harness/example-slide/main.ts',
+  text: 'tests/e2e/harness/example-slide/text.md',
+  title: { pt: 'Um slide de exemplo', en: 'An example slide' },
+  summary: { pt: 'Um giro em torno de z.', en: 'A turn about z.' },
+  where: { pt: 'Exemplo', en: 'Example' },
+};
 
 /**
  * `public/boot.js`, which every page runs before it paints, is copied into the build as it is
@@ -71,8 +75,7 @@ export default defineConfig(({ mode }) => ({
   root,
   base: base(),
   plugins: [
-    slidePages(root),
-    trailingSlash(PAGES),
+    slidePages(root, mode === 'test' ? [PLAYGROUND, EXAMPLE_SLIDE] : [PLAYGROUND]),
     katexTrimmed(() => slideTextClasses(root)),
     katexFontPreload(),
     minifiedBoot(),
@@ -91,7 +94,6 @@ export default defineConfig(({ mode }) => ({
       input: {
         // The custom element, at a fixed address for course pages: dist/rotation-demo.js.
         'rotation-demo': resolve(root, 'src/embed/rotation-demo.ts'),
-        ...Object.fromEntries(PAGES.map((page) => [page, resolve(root, page, 'index.html')])),
         ...(mode === 'test'
           ? {
               'harness/gl': resolve(root, 'tests/e2e/harness/gl.html'),
@@ -109,14 +111,14 @@ export default defineConfig(({ mode }) => ({
         // `<rotation-demo>` reads sit apart, so the element does not load the core.
         codeSplitting: {
           groups: [
-            { name: 'reserved-keys', test: /src\/ui\/reserved-keys\.ts$/, priority: 3 },
+            { name: 'reserved-keys', test: /src\/ui\/shell\/reserved-keys\.ts$/, priority: 3 },
             // The sphere slides' scene pieces (markers, glass, traced paths) in one file rather
             // than two: one request and about 140 bytes gzip fewer on eleven pages, which keeps
             // multi-key-interpolation under 40 KB; euler-interpolation, which needs only the trace,
             // loads 0.5 KB more (35.6 KB). Below core's priority, so core keeps its modules.
             {
               name: 'sphere-scene',
-              test: /src\/(ui\/sphere-scene|gl\/geometry\/trace)\.ts$/,
+              test: /src\/(ui\/scene\/sphere-scene|gl\/geometry\/trace)\.ts$/,
               priority: 0,
             },
             {

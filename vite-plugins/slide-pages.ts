@@ -1,7 +1,8 @@
 /**
  * Vite plugin that turns `src/slides/manifest.ts` into pages:
  * - one HTML entry per slide at `slides/<slug>/index.html`, generated from `vite-plugins/slide.html`
- *   (no HTML file per slide is kept on disk; the dev server serves the same page);
+ *   (no HTML file per slide is kept on disk; the dev server serves the same page), and the same for
+ *   the site's other pages in the slide's frame (`ExtraPage`: the playground);
  * - the title page's table of contents, rendered into `index.html` at build time, so the title page
  *   needs no JavaScript.
  */
@@ -37,37 +38,105 @@ function bilingualBlock(text: { pt: string; en: string }): string {
   return `<div data-lang="pt">${text.pt}</div><div data-lang="en" lang="en">${text.en}</div>`;
 }
 
+/** A page of the site built from the slide template that is not one of the lesson's slides. */
+export interface ExtraPage {
+  /** Its folder from the site's root, e.g. `playground` (served at `playground/`). */
+  readonly folder: string;
+  /** Its module, from the project's root. */
+  readonly script: string;
+  /** Its prose, in the slide-text format, from the project's root. */
+  readonly text: string;
+  readonly title: { pt: string; en: string };
+  readonly summary: { pt: string; en: string };
+  /** What the header says in place of the slide's part and number. */
+  readonly where: { pt: string; en: string };
+  /** A class for the body besides `slide-page`. */
+  readonly bodyClass?: string;
+}
+
+/** The fields of the template (vite-plugins/slide.html) a page fills. */
+interface PageFields {
+  readonly title: { pt: string; en: string };
+  readonly summary: { pt: string; en: string };
+  readonly where: string;
+  readonly text: { pt: string; en: string };
+  readonly script: string;
+  /** The title page, relative to this page. */
+  readonly home: string;
+  readonly htmlAttributes: string;
+  readonly bodyAttributes: Record<string, string>;
+  readonly nav: string;
+}
+
+function renderPage(fields: PageFields): string {
+  const body = Object.entries(fields.bodyAttributes)
+    .map(([name, value]) => `\n    ${name}="${escapeHtml(value)}"`)
+    .join('');
+  return readFileSync(TEMPLATE, 'utf8')
+    .replaceAll(' %HTML_ATTRIBUTES%', fields.htmlAttributes)
+    .replaceAll(' %BODY_ATTRIBUTES%', `${body}\n  `)
+    .replaceAll('%HOME%', fields.home)
+    .replaceAll('%SCRIPT%', fields.script)
+    .replaceAll('%TITLE_TEXT_PT%', escapeHtml(fields.title.pt))
+    .replaceAll('%DESCRIPTION%', escapeHtml(fields.summary.pt))
+    .replaceAll('%TITLE%', bilingual(fields.title))
+    .replaceAll('%WHERE%', fields.where)
+    .replaceAll('    <!-- %NAV% -->\n', fields.nav)
+    .replaceAll('%TEXT%', bilingualBlock(fields.text));
+}
+
 function slidePage(root: string, slide: Slide, index: number): string {
   const part = parts.find((p) => p.id === slide.part);
-  const textFile = resolve(root, 'src/slides', slide.slug, 'text.md');
-  const text = readSlideText(textFile);
   const previous = slides[index - 1];
   const next = slides[index + 1];
   const link = (target: Slide, rel: 'prev' | 'next', label: { pt: string; en: string }) =>
     `<a rel="${rel}" href="../${target.slug}/"><span class="nav-direction">${bilingual(label)}</span>` +
     `<span class="nav-title">${bilingual(target.title)}</span></a>`;
-  const nav = [
+  const links = [
     previous ? link(previous, 'prev', { pt: '← Anterior', en: '← Previous' }) : '<span></span>',
     next ? link(next, 'next', { pt: 'Próximo →', en: 'Next →' }) : '<span></span>',
   ].join('');
-  const where = bilingual({
-    pt: `${part?.title.pt ?? ''} · Slide ${index + 1} de ${slides.length}`,
-    en: `${part?.title.en ?? ''} · Slide ${index + 1} of ${slides.length}`,
+  return renderPage({
+    title: slide.title,
+    summary: slide.summary,
+    where: bilingual({
+      pt: `${part?.title.pt ?? ''} · Slide ${index + 1} de ${slides.length}`,
+      en: `${part?.title.en ?? ''} · Slide ${index + 1} of ${slides.length}`,
+    }),
+    text: readSlideText(resolve(root, 'src/slides', slide.slug, 'text.md')),
+    script: `src/slides/${slide.slug}/main.ts`,
+    home: '../../',
+    htmlAttributes: ' data-slide',
+    bodyAttributes: {
+      class: 'slide-page',
+      'data-slug': slide.slug,
+      'data-number': String(index + 1),
+      'data-total': String(slides.length),
+      'data-first': `../${slides[0]?.slug ?? slide.slug}/`,
+      'data-last': `../${slides[slides.length - 1]?.slug ?? slide.slug}/`,
+      'data-title-pt': slide.title.pt,
+      'data-title-en': slide.title.en,
+    },
+    nav: `    <nav class="slide-nav" aria-label="Slides">${links}</nav>\n`,
   });
-  return readFileSync(TEMPLATE, 'utf8')
-    .replaceAll('%SLUG%', slide.slug)
-    .replaceAll('%NUMBER%', String(index + 1))
-    .replaceAll('%TOTAL%', String(slides.length))
-    .replaceAll('%FIRST%', `../${slides[0]?.slug ?? slide.slug}/`)
-    .replaceAll('%LAST%', `../${slides[slides.length - 1]?.slug ?? slide.slug}/`)
-    .replaceAll('%TITLE_TEXT_PT%', escapeHtml(slide.title.pt))
-    .replaceAll('%TITLE_TEXT_EN%', escapeHtml(slide.title.en))
-    .replaceAll('%DESCRIPTION%', escapeHtml(slide.summary.pt))
-    .replaceAll('%TITLE%', bilingual(slide.title))
-    .replaceAll('%WHERE%', where)
-    .replaceAll('%NAV_LABEL%', 'Slides')
-    .replaceAll('%NAV%', nav)
-    .replaceAll('%TEXT%', bilingualBlock(text));
+}
+
+function extraPage(root: string, page: ExtraPage): string {
+  return renderPage({
+    title: page.title,
+    summary: page.summary,
+    where: bilingual(page.where),
+    text: readSlideText(resolve(root, page.text)),
+    script: page.script,
+    home: '../'.repeat(page.folder.split('/').length),
+    htmlAttributes: '',
+    bodyAttributes: {
+      class: page.bodyClass ? `slide-page ${page.bodyClass}` : 'slide-page',
+      'data-title-pt': page.title.pt,
+      'data-title-en': page.title.en,
+    },
+    nav: '',
+  });
 }
 
 /** The table of contents: each part with its summary and its slides, numbered in lesson order. */
@@ -90,29 +159,29 @@ export function tableOfContents(): string {
   return `<ol class="toc">\n    ${items.join('\n    ')}\n  </ol>`;
 }
 
-export function slidePages(root: string): Plugin {
-  const ids = new Map(slides.map((s, i) => [resolve(root, slidePath(s.slug), 'index.html'), i]));
-  const byUrl = new Map(slides.map((s, i) => [`/${slidePath(s.slug)}`, i]));
-
-  function pageFor(index: number): string {
-    const slide = slides[index];
-    if (!slide) throw new Error(`no slide at index ${index}`);
-    return slidePage(root, slide, index);
-  }
+export function slidePages(root: string, extraPages: readonly ExtraPage[] = []): Plugin {
+  const pages = [
+    ...slides.map((slide, i) => ({
+      path: slidePath(slide.slug),
+      html: () => slidePage(root, slide, i),
+    })),
+    ...extraPages.map((page) => ({ path: `${page.folder}/`, html: () => extraPage(root, page) })),
+  ];
+  const ids = new Map(pages.map((page) => [resolve(root, page.path, 'index.html'), page]));
+  const byUrl = new Map(pages.map((page) => [`/${page.path}`, page]));
 
   return {
     name: 'slide-pages',
     config() {
       const input: Record<string, string> = { index: resolve(root, 'index.html') };
-      for (const [id, i] of ids) input[`slides/${slides[i]?.slug}`] = id;
+      for (const [id, page] of ids) input[page.path.replace(/\/$/, '')] = id;
       return { build: { rollupOptions: { input } } };
     },
     resolveId(id) {
       return ids.has(id) ? id : null;
     },
     load(id) {
-      const index = ids.get(id);
-      return index === undefined ? null : pageFor(index);
+      return ids.get(id)?.html() ?? null;
     },
     transformIndexHtml: {
       order: 'pre',
@@ -126,8 +195,8 @@ export function slidePages(root: string): Plugin {
         const url = (req.url ?? '').split('?')[0] ?? '';
         const local = url.startsWith(base) ? `/${url.slice(base.length)}` : url;
         const slash = local.endsWith('/');
-        const index = byUrl.get(slash ? local : `${local}/`);
-        if (index === undefined) return next();
+        const page = byUrl.get(slash ? local : `${local}/`);
+        if (page === undefined) return next();
         if (!slash) {
           // As a static host would: the page's relative links need the trailing slash.
           const query = (req.url ?? '').slice(url.length);
@@ -137,7 +206,7 @@ export function slidePages(root: string): Plugin {
           return;
         }
         server
-          .transformIndexHtml(url, pageFor(index))
+          .transformIndexHtml(url, page.html())
           .then((html) => {
             res.setHeader('Content-Type', 'text/html; charset=utf-8');
             res.end(html);

@@ -23,7 +23,7 @@
  * - `::: pt` and `::: en` each appear exactly once, in any order; outside them only blank lines.
  * - Blocks: paragraphs (separated by blank lines), `- ` lists, `1. ` lists (the first number is the
  *   start), `> note:` asides (which may hold paragraphs, lists and math). Lists do not nest.
- * - Inline: `**bold**`, `*emphasis*`, `` `code` ``, `[text](url)` with an `http(s)://`, `./` or
+ * - Inline: `**bold**`, `*emphasis*`, `` `code` ``, `<kbd>Shift</kbd>` (a key), `[text](url)` with an `http(s)://`, `./` or
  *   `../` URL, `$inline math$`, `$$display math$$` (which may span lines, blank ones included).
  *   Punctuation written right after a short inline formula (`$q$.`), and a "(" right before it,
  *   are kept on its line with it.
@@ -428,6 +428,12 @@ function inline(lines: readonly Line[], ctx: Context): { html: string; onlyDispl
         other = true;
         i += 1;
       }
+    } else if (text.startsWith('<kbd>', i)) {
+      const close = text.indexOf('</kbd>', i);
+      if (close < 0) throw fail(i, 'unclosed <kbd> (a key is written <kbd>Shift</kbd>)');
+      emit(`<kbd>${escapeHtml(text.slice(i + 5, close))}</kbd>`);
+      other = true;
+      i = close + 6;
     } else if (c === '`') {
       const run = backtickRun(text, i);
       const close = findBacktickRun(text, i + run, run);
@@ -512,7 +518,7 @@ function inline(lines: readonly Line[], ctx: Context): { html: string; onlyDispl
     } else {
       // A run of plain text, up to the next character that may mean something.
       let end = i + 1;
-      while (end < text.length && !/[\\`$*[\]]/.test(text[end] as string)) end += 1;
+      while (end < text.length && !/[\\`$*[\]<]/.test(text[end] as string)) end += 1;
       const plain = text.slice(i, end);
       emit(escapeHtml(curlyQuotes(plain, text[i - 1], text[end])));
       if (plain.trim() !== '') other = true;

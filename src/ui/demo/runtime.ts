@@ -10,7 +10,7 @@
  * - is the one door for the state from outside: `getState()` and `setState(partial)` on the mounted
  *   demo, validated exactly as the address is.
  */
-import { onPreferencesChange } from '../shell/preferences';
+import { onPreferencesChange, preferenceListenerCount } from '../shell/preferences';
 import { mountSlide, type Demo, type DemoContext } from '../shell/shell';
 import { bindUrlState } from './demo-state';
 import {
@@ -126,17 +126,37 @@ export interface StatefulDemo extends Demo {
   setState(partial: Readonly<Record<string, unknown>>): Notice[];
 }
 
+/** What test builds (`--mode test`) put on `window.demoTest`, to drive a demo from a test. */
+export interface DemoTestHooks {
+  /** The mounted demo (a new one after each `remount`). */
+  demo: StatefulDemo;
+  /** Disposes the demo, empties its areas and runs it again. */
+  remount(): void;
+  /** Subscribed preference listeners, page-wide. */
+  preferenceListeners(): number;
+}
+
 declare global {
   interface Window {
-    /** Set in test builds (`--mode test`) only: the mounted demo, to drive its state. */
-    demoTest?: StatefulDemo;
+    demoTest?: DemoTestHooks;
   }
 }
 
 /** Mounts the page's demo in the slide shell. */
 export function mountDemo<S extends Schema>(spec: DemoSpec<S>): void {
-  const mounted = mountSlide((context) => runDemo(spec, context));
-  if (import.meta.env.MODE === 'test') window.demoTest = mounted.demo as StatefulDemo;
+  const { context, demo } = mountSlide((context) => runDemo(spec, context));
+  if (import.meta.env.MODE !== 'test') return;
+  const hooks: DemoTestHooks = {
+    demo: demo as StatefulDemo,
+    remount() {
+      hooks.demo.dispose();
+      for (const area of [context.stage, context.controls, context.readouts, context.wide])
+        area.replaceChildren();
+      hooks.demo = runDemo(spec, context);
+    },
+    preferenceListeners: preferenceListenerCount,
+  };
+  window.demoTest = hooks;
 }
 
 /** Runs a demo in `context` (mountDemo's work, apart for tests and the playground). */

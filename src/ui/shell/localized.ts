@@ -1,7 +1,24 @@
-/** Elements whose text follows the page's language. They live as long as the page. */
+/**
+ * Elements whose text follows the page's language. One preference listener serves them all; an
+ * element no longer in the document when the language changes is dropped (its demo was disposed).
+ */
 import { h } from './dom';
 import { onPreferencesChange } from './preferences';
 import { t, type Bilingual } from './strings';
+
+const live = new Map<HTMLElement, Bilingual>();
+let unsubscribe: (() => void) | null = null;
+
+function follow(element: HTMLElement, text: Bilingual): void {
+  element.textContent = t(text);
+  live.set(element, text);
+  unsubscribe ??= onPreferencesChange(() => {
+    for (const [target, words] of live) {
+      if (target.isConnected) target.textContent = t(words);
+      else live.delete(target);
+    }
+  });
+}
 
 function localized<K extends keyof HTMLElementTagNameMap>(
   tag: K,
@@ -9,9 +26,7 @@ function localized<K extends keyof HTMLElementTagNameMap>(
   className?: string,
 ): HTMLElementTagNameMap[K] {
   const element = h(tag, className ? { className } : {});
-  const render = () => (element.textContent = t(text));
-  render();
-  onPreferencesChange(render);
+  follow(element, text);
   return element;
 }
 
@@ -23,8 +38,6 @@ export const paragraph = (text: Bilingual, className?: string) => localized('p',
 export function actionButton(label: Bilingual, action: () => void): HTMLButtonElement {
   const button = h('button', { type: 'button' });
   button.addEventListener('click', action);
-  const render = () => (button.textContent = t(label));
-  render();
-  onPreferencesChange(render);
+  follow(button, label);
   return button;
 }

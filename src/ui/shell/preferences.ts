@@ -97,3 +97,8 @@ export function onPreferencesChange(listener: Listener): () => void {
   listeners.add(listener);
   return () => listeners.delete(listener);
 }
+
+/** How many listeners are subscribed now (tests check that a disposed demo leaves none). */
+export function preferenceListenerCount(): number {
+  return listeners.size;
+}
