@@ -134,6 +134,11 @@ export class ComplexFields {
     this.fill(force);
   }
 
+  /** Shows z in both rows, even one being typed in (as a control bound to a demo's key). */
+  set(z: Complex): void {
+    this.write(z, true);
+  }
+
   dispose(): void {
     this.unsubscribe();
   }

@@ -7,6 +7,8 @@ import { snapComplex, type Complex } from '../format/complex-text';
 import { h } from '../shell/dom';
 import { t, type Bilingual } from '../shell/strings';
 import { onPreferencesChange } from '../shell/preferences';
+import type { DemoScope } from '../demo/runtime';
+import type { ComplexTuple, Schema, Values } from '../demo/url-state';
 import { ComplexFields } from './complex-fields';
 import { TONES, type ComplexPlane, type PlaneHandle } from './complex-plane';
 import { withSuperscripts } from './complex-readouts';
@@ -106,39 +108,61 @@ export function exampleButtons(
   return { element, dispose: unsubscribe };
 }
 
-/** The points z and w that the sum and product slides offer, kept in `values.z` and `values.w`. */
-export function pointsZW(
-  values: { z: Complex; w: Complex },
+/** A demo's keys that hold a complex number. */
+export type ComplexKey<S extends Schema> = {
+  [K in keyof S]: Values<S>[K] extends ComplexTuple ? K : never;
+}[keyof S] &
+  string;
+
+/**
+ * The point and fields for one of a demo's complex keys (named after it): what is dragged or typed
+ * sets the key, and the fields show the key's value wherever it was set from.
+ */
+export function complexPointFor<S extends Schema>(
+  demo: DemoScope<S>,
+  key: ComplexKey<S>,
+  options: Omit<ComplexPointOptions, 'id' | 'name' | 'get' | 'set'>,
+): ComplexPoint {
+  const point = complexPoint({
+    ...options,
+    id: key,
+    name: key,
+    get: () => demo.values[key] as Complex,
+    set: (z) => demo.set({ [key]: z } as Partial<Values<S>>),
+  });
+  point.fields.set(demo.values[key] as Complex);
+  demo.bind(key, point.fields);
+  return point;
+}
+
+/** The points z and w that the sum and product slides offer, kept in the keys z and w. */
+export function pointsZW<S extends Schema>(
+  demo: DemoScope<S>,
   options: {
     readonly maxPart: number;
     /** The two groups of fields' legends, e.g. 'z = a + bi' and 'w = c + di'. */
     readonly legends: readonly [string, string];
     /** The names of w's length and angle (r and φ unless said). */
     readonly wPolarNames?: readonly [string, string];
-    readonly changed: () => void;
   },
 ): { readonly z: ComplexPoint; readonly w: ComplexPoint } {
-  const point = (id: 'z' | 'w', tone: string, legend: string, label: Bilingual) =>
-    complexPoint({
-      id,
-      name: id,
-      tone,
-      label,
-      legend,
-      ...(id === 'w' && options.wPolarNames ? { polarNames: options.wPolarNames } : {}),
-      maxPart: options.maxPart,
-      get: () => values[id],
-      set: (value) => {
-        values[id] = value;
-        options.changed();
-      },
-    });
+  const { maxPart, legends, wPolarNames } = options;
   return {
-    z: point('z', TONES.z, options.legends[0], { pt: 'Ponto z', en: 'Point z' }),
-    w: point('w', TONES.w, options.legends[1], { pt: 'Ponto w', en: 'Point w' }),
+    z: complexPointFor(demo, 'z' as ComplexKey<S>, {
+      tone: TONES.z,
+      legend: legends[0],
+      label: { pt: 'Ponto z', en: 'Point z' },
+      maxPart,
+    }),
+    w: complexPointFor(demo, 'w' as ComplexKey<S>, {
+      tone: TONES.w,
+      legend: legends[1],
+      label: { pt: 'Ponto w', en: 'Point w' },
+      ...(wPolarNames ? { polarNames: wPolarNames } : {}),
+      maxPart,
+    }),
   };
 }
-
 /**
  * A demo's refresh cycle: `changed()` after the reader changed something saves the URL and redraws
  * the readouts (rewriting the fields) and the plane; a change of language or units redraws too.
