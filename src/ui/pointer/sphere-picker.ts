@@ -13,6 +13,9 @@ import {
   longitudeLatitudeFromPoint,
   pointFromLongitudeLatitude,
 } from '../../math/sphere';
+import { degToRad } from '../../math/angle';
+import type { DemoScope, NumberKey } from '../demo/runtime';
+import type { Schema, Values } from '../demo/url-state';
 import { h } from '../shell/dom';
 import { legend } from '../shell/localized';
 import type { Stage } from '../scene/stage';
@@ -230,4 +233,69 @@ export function directionAt(
   const out: [number, number, number] = [0, 0, 0];
   pointFromLongitudeLatitude(out, longitudeInRadians, latitudeInRadians);
   return out;
+}
+
+/** A demo's longitude and latitude keys for one point. */
+type LongitudeLatitudeKeys<S extends Schema> = readonly [NumberKey<S>, NumberKey<S>];
+
+/**
+ * SpherePointSliders for a point held in two of a demo's keys (longitude, latitude), bound to
+ * both: they start at the keys' values, set them, and show them when they change elsewhere.
+ */
+export function spherePointFor<S extends Schema>(
+  demo: DemoScope<S>,
+  [longitude, latitude]: LongitudeLatitudeKeys<S>,
+  name: Bilingual,
+  options?: { title?: Bilingual; extra?: readonly HTMLElement[] },
+): SpherePointSliders {
+  const values = demo.values as Record<string, number>;
+  const point: SpherePointSliders = demo.own(
+    new SpherePointSliders(
+      name,
+      values[longitude] as number,
+      values[latitude] as number,
+      (lon, lat) =>
+        demo.set({ [longitude]: lon, [latitude]: lat } as Partial<Values<S>>, { from: both }),
+      options,
+    ),
+  );
+  // One binding for both keys: it shows the two values, whichever of them changed.
+  const both = {
+    set: () => point.set(values[longitude] as number, values[latitude] as number),
+    dispose: () => {},
+  };
+  demo.bind(longitude, both);
+  demo.bind(latitude, both);
+  return point;
+}
+
+/** A dragged point's angles, rounded to 0.1° so that a copied link gives the same numbers. */
+const tenth = (radians: number) => degToRad(Math.round((radians * 1800) / Math.PI) / 10);
+
+/**
+ * A SpherePicker on `stage` (null without one) for points held in a demo's longitude and latitude
+ * keys, drawn where `direction` says: a drag sets the keys (to 0.1°) as it moves, and settles them
+ * when it ends.
+ */
+export function spherePickerFor<S extends Schema>(
+  demo: DemoScope<S>,
+  stage: Stage | null,
+  radius: number,
+  points: readonly { keys: LongitudeLatitudeKeys<S>; direction: () => ReadonlyVec3 }[],
+): SpherePicker | null {
+  if (!stage) return null;
+  const angles: [number, number] = [0, 0];
+  const handles = points.map(({ keys: [longitude, latitude], direction }) => ({
+    direction,
+    move: (d: ReadonlyVec3) => {
+      longitudeLatitudeFromPoint(angles, d);
+      demo.set(
+        { [longitude]: tenth(angles[0]), [latitude]: tenth(angles[1]) } as Partial<Values<S>>,
+        {
+          settled: false,
+        },
+      );
+    },
+  }));
+  return demo.own(new SpherePicker(stage, radius, handles, () => demo.set({})));
 }

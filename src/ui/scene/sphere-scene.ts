@@ -32,10 +32,12 @@ export class GlassSphere {
 
   constructor(readonly radius: number) {}
 
-  setup(gl: WebGL2RenderingContext): void {
+  /** Makes its GL objects (again after a lost context); returns itself, for `withResources`. */
+  setup(gl: WebGL2RenderingContext): this {
     // 32 × 16: 960 triangles; the grid 12 meridians and 5 parallels in lines.
     this.shell = createGpuMesh(gl, createSphere(this.radius, GLASS, 32, 16));
     this.grid = createGpuMesh(gl, createWireSphere(this.radius * 1.002, GRID, 12, 5));
+    return this;
   }
 
   /** The grid lines (opaque): draw with the other opaque things. */
@@ -53,6 +55,10 @@ export class GlassSphere {
     this.shell?.dispose();
     this.grid?.dispose();
   }
+
+  dispose(): void {
+    this.teardown();
+  }
 }
 
 /** A small ball marking a point, one mesh per colour. */
@@ -64,8 +70,10 @@ export class Marker {
     private readonly size = 0.085,
   ) {}
 
-  setup(gl: WebGL2RenderingContext): void {
+  /** Makes its mesh (again after a lost context); returns itself, for `withResources`. */
+  setup(gl: WebGL2RenderingContext): this {
     this.mesh = createGpuMesh(gl, createSphere(this.size, this.color, 12, 6));
+    return this;
   }
 
   /** The ball at `at` (its size grows by `scale`). */
@@ -75,6 +83,10 @@ export class Marker {
 
   teardown(): void {
     this.mesh?.dispose();
+  }
+
+  dispose(): void {
+    this.teardown();
   }
 }
 
