@@ -1,11 +1,14 @@
 /**
  * The interpolation parameter t in [0, 1] with a play button: the slider and typed field of
  * NumberSlider, and ▶ that runs t from 0 to 1, rests a moment at 1 and starts again. It never plays
- * by itself (a reader who asked for less motion gets none unless they press play), and it runs a
- * requestAnimationFrame loop only while playing.
+ * by itself (a reader who asked for less motion gets none unless they press play), and it runs
+ * frames only while playing: the demo's (`parameterPlayerFor`), or a requestAnimationFrame loop of
+ * its own.
  */
 import { h } from '../shell/dom';
 import type { Bilingual } from '../shell/strings';
+import type { Animation, DemoScope, NumberKey } from '../demo/runtime';
+import type { Schema, Values } from '../demo/url-state';
 import { PlayPause } from './controls';
 import { NumberSlider } from './number-slider';
 
@@ -21,19 +24,21 @@ export interface ParameterPlayerOptions {
    * true for a person's change and when play stops (t is then rounded to the slider's 0.001).
    */
   readonly onInput: (t: number, settled: boolean) => void;
+  /** Runs `step(elapsed)` once a frame until stopped (the demo's `animate`; by default its own). */
+  readonly animate?: (step: (elapsed: number) => void) => Pick<Animation, 'stop'>;
 }
 
 export class ParameterPlayer {
   readonly element: HTMLElement;
   private readonly slider: NumberSlider;
   private readonly play: PlayPause;
-  private frame = 0;
-  private startedAt = 0;
+  private animation: Pick<Animation, 'stop'> | null = null;
 
   constructor(private readonly options: ParameterPlayerOptions) {
     const given = options.durationMs ?? 4000;
     const durationOf = typeof given === 'number' ? () => given : given;
     const rest = options.restMs ?? 700;
+    const animate = options.animate ?? frameLoop;
     this.slider = new NumberSlider({
       label: options.label,
       min: 0,
@@ -44,26 +49,23 @@ export class ParameterPlayer {
       onInput: (t) => {
         // A person's change stops the animation where they put it.
         if (this.play.isPlaying) {
-          cancelAnimationFrame(this.frame);
+          this.stop();
           this.play.set(false);
         }
         options.onInput(t, true);
       },
     });
-    const step = (time: number) => {
-      const duration = durationOf();
-      if (!this.startedAt) this.startedAt = time - this.slider.value * duration;
-      const t = Math.min(1, ((time - this.startedAt) % (duration + rest)) / duration);
-      this.slider.set(t);
-      options.onInput(t, false);
-      this.frame = requestAnimationFrame(step);
-    };
     this.play = new PlayPause((playing) => {
-      cancelAnimationFrame(this.frame);
+      this.stop();
       if (playing) {
         if (this.slider.value >= 1) this.slider.set(0);
-        this.startedAt = 0;
-        this.frame = requestAnimationFrame(step);
+        const startedAt = -this.slider.value * durationOf();
+        this.animation = animate((elapsed) => {
+          const duration = durationOf();
+          const t = Math.min(1, ((elapsed - startedAt) % (duration + rest)) / duration);
+          this.slider.set(t);
+          options.onInput(t, false);
+        });
       } else {
         this.slider.set(Math.round(this.slider.value * 1000) / 1000);
         options.onInput(this.slider.value, true);
@@ -87,8 +89,46 @@ export class ParameterPlayer {
   }
 
   dispose(): void {
-    cancelAnimationFrame(this.frame);
+    this.stop();
     this.slider.dispose();
     this.play.dispose();
   }
+
+  private stop(): void {
+    this.animation?.stop();
+    this.animation = null;
+  }
+}
+
+/**
+ * A ParameterPlayer for one of a demo's keys in [0, 1]: it starts at the key's value, plays through
+ * the demo's animation (the address written and the readouts spoken when it stops), and is bound
+ * to the key.
+ */
+export function parameterPlayerFor<S extends Schema>(
+  demo: DemoScope<S>,
+  key: NumberKey<S>,
+  options: Pick<ParameterPlayerOptions, 'label' | 'durationMs' | 'restMs'>,
+): ParameterPlayer {
+  const player: ParameterPlayer = new ParameterPlayer({
+    ...options,
+    value: demo.values[key] as number,
+    animate: (step) => demo.animate(step),
+    onInput: (t, settled) =>
+      demo.set({ [key]: t } as Partial<Values<S>>, { settled, from: player }),
+  });
+  return demo.bind(key, player);
+}
+
+/** The player's own frames when no demo runs them: `step(elapsed)` until stopped. */
+function frameLoop(step: (elapsed: number) => void): Pick<Animation, 'stop'> {
+  let start = -1;
+  let frame = 0;
+  const tick = (now: number) => {
+    if (start < 0) start = now;
+    step(now - start);
+    frame = requestAnimationFrame(tick);
+  };
+  frame = requestAnimationFrame(tick);
+  return { stop: () => cancelAnimationFrame(frame) };
 }
