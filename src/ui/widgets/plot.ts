@@ -41,3 +41,56 @@ export async function createPlot(options: PlotOptions): Promise<Plot> {
   const { createChart } = await import('./plot-chart');
   return createChart(options);
 }
+
+/** What a plot draws: x values, then one array of y values per series. */
+export interface PlotData {
+  readonly x: readonly number[];
+  readonly ys: readonly (readonly number[])[];
+}
+
+/** A plot that follows a demo (see `plotFor`). */
+export interface DemoPlot {
+  /** Draws `data()`; first makes the plot again if `options()` changed (a unit in a label, marks). */
+  show(): void;
+}
+
+/**
+ * A plot in `host`, owned by the demo: made at the first `show` (uPlot loads then), made again when
+ * its options change, the newest one asked for winning; the one it replaces is freed, and the last
+ * one when the demo is.
+ */
+export function plotFor(
+  demo: { own(thing: () => void): unknown },
+  host: HTMLElement,
+  options: () => PlotOptions,
+  data: () => PlotData,
+): DemoPlot {
+  let plot: Plot | null = null;
+  let shown = '';
+  let builds = 0;
+  let gone = false;
+  demo.own(() => {
+    gone = true;
+    plot?.dispose();
+  });
+  const draw = () => {
+    const { x, ys } = data();
+    plot?.setData(x, ys);
+  };
+  return {
+    show() {
+      const next = options();
+      const signature = JSON.stringify(next);
+      if (signature === shown) return draw();
+      shown = signature;
+      const build = ++builds;
+      void createPlot(next).then((made) => {
+        if (gone || build !== builds) return made.dispose();
+        plot?.dispose();
+        plot = made;
+        host.replaceChildren(made.element);
+        draw();
+      });
+    },
+  };
+}
