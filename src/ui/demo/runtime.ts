@@ -101,6 +101,13 @@ export interface DemoScope<S extends Schema> {
    * render, until it returns false or the animation is stopped; then renders once settled.
    */
   animate(step: (elapsed: number) => unknown): Animation;
+  /**
+   * Waits for `loading` (a chunk loaded beside the page, a plot) and, if the demo is still
+   * mounted, gives it to `use` and owns what `use` returns; if the demo was disposed meanwhile,
+   * `use` never runs and a loaded value with `dispose()` is freed. A failed load calls `failed`
+   * (while mounted) or is ignored: the page works without what it would have added.
+   */
+  load<T>(loading: Promise<T>, use: (loaded: T) => Owned | undefined, failed?: () => void): void;
 }
 
 export interface DemoView {
@@ -248,6 +255,18 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
         },
         stop,
       };
+    },
+    load(loading, use, failed) {
+      void loading.then(
+        (loaded) => {
+          if (!disposed) scope.own(use(loaded) ?? null);
+          else if (typeof (loaded as Partial<{ dispose: unknown }>)?.dispose === 'function')
+            release(loaded as Owned);
+        },
+        () => {
+          if (!disposed) failed?.();
+        },
+      );
     },
   };
 
