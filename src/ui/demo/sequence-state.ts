@@ -14,6 +14,8 @@ const STEP = /^([xyz])\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?)$/i;
 
 export type Sequence = readonly ElementaryRotation[];
 
+const NO_TURN: ElementaryRotation = { axis: 0, angleInRadians: 0 };
+
 /** Degrees with at most 4 decimals, no trailing zeros, no `-0` (the URL's angle form). */
 function degreesText(radians: number): string {
   let text = (radians * DEG).toFixed(4);
@@ -78,14 +80,20 @@ function isSequence(value: unknown, maxSteps: number): value is Sequence {
 
 /**
  * A URL field holding a sequence of up to `maxSteps` turns, angles clamped to ±`maxDegrees`
- * (with a 'clamped' notice).
+ * (with a 'clamped' notice). With `fill`, a shorter sequence is read as that many turns, the
+ * missing ones 0° about x (as an editor whose rows cannot be empty shows it).
  */
 export function rotationSequence(options: {
   default: Sequence;
   maxSteps: number;
   maxDegrees: number;
+  fill?: number;
 }): Field<Sequence> {
-  const { maxSteps, maxDegrees } = options;
+  const { maxSteps, maxDegrees, fill = 0 } = options;
+  const filled = (steps: Sequence): Sequence =>
+    steps.length >= fill
+      ? steps
+      : [...steps, ...Array.from({ length: fill - steps.length }, () => NO_TURN)];
   if (!isSequence(options.default, maxSteps))
     throw new RangeError('rotationSequence: the default is not a valid sequence.');
   const fallback = options.default;
@@ -103,10 +111,10 @@ export function rotationSequence(options: {
             en: `The value of parameter "${key}" is not valid (${read.message.en}); expected turns such as x90,y-45 (up to ${maxSteps}). Using the default (${fallbackText}).`,
           },
         };
-      if (!read.clamped) return { ok: true, value: read.steps };
+      if (!read.clamped) return { ok: true, value: filled(read.steps) };
       return {
         ok: true,
-        value: read.steps,
+        value: filled(read.steps),
         kind: 'clamped',
         message: {
           pt: `Os ângulos do parâmetro "${key}" passam de ±${maxDegrees}° e foram ajustados (${encodeSequence(read.steps)}).`,

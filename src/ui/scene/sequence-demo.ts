@@ -8,7 +8,9 @@ import { turningAxis, type AxisFrame } from '../../math/sequence';
 import { h } from '../shell/dom';
 import type { ModelKind, TurnStage, TurnCue } from './turn-stage';
 import { onPreferencesChange } from '../shell/preferences';
+import type { DemoScope } from '../demo/runtime';
 import type { Sequence } from '../demo/sequence-state';
+import type { Field, Schema, Values } from '../demo/url-state';
 import { t, type Bilingual } from '../shell/strings';
 import { Choice } from '../widgets/controls';
 import { compactAngle } from '../widgets/sequence-readout';
@@ -56,50 +58,52 @@ export function turnWords(steps: Sequence, frame: AxisFrame, index: number): str
   );
 }
 
-/** A demo's state as bound to the address: its values, and a way to save them. */
-interface Saved<V> {
-  readonly values: V;
-  save(): void;
-}
+/** A demo with the URL's `model` (the model picker) and `t` (the step player's progress). */
+type SequenceSchema = Schema & { readonly model: Field<ModelKind>; readonly t: Field<number> };
 
-/** The model picker (the lettered cube or the airplane), kept in the URL's `model`. */
-export function modelChoice(
-  state: Saved<{ model: ModelKind }>,
+/** The model picker (the lettered cube or the airplane), bound to the URL's `model`. */
+export function modelChoice<S extends SequenceSchema>(
+  demo: DemoScope<S>,
   view: Pick<TurnStage, 'setModel'>,
 ): Choice<ModelKind> {
-  return new Choice<ModelKind>(
-    { pt: 'Modelo', en: 'Model' },
-    [
-      { value: 'cube', label: { pt: 'Cubo com as faces nomeadas', en: 'Cube with named faces' } },
-      { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
-    ],
-    state.values.model,
-    (kind) => {
-      state.values.model = kind;
-      view.setModel(kind);
-      state.save();
-    },
+  // The stage follows the key, however it changes.
+  demo.bind('model', { set: (kind: ModelKind) => view.setModel(kind), dispose: () => {} });
+  return demo.control(
+    'model',
+    (value, input) =>
+      new Choice<ModelKind>(
+        { pt: 'Modelo', en: 'Model' },
+        [
+          {
+            value: 'cube',
+            label: { pt: 'Cubo com as faces nomeadas', en: 'Cube with named faces' },
+          },
+          { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
+        ],
+        value as ModelKind,
+        input as (kind: ModelKind) => void,
+      ),
   );
 }
 
 /**
- * The step player of a demo whose progress is the URL's `t`: saved once it settles, and `render`
- * called at every change (`settled` false while it moves, so nothing is announced mid-motion).
+ * The step player of a demo whose progress is the URL's `t`, bound to it: its moves are set
+ * unsettled (nothing saved or announced mid-motion), and settled once it stops.
  */
-export function savedStepPlayer(
-  state: Saved<{ t: number }>,
+export function stepPlayerFor<S extends SequenceSchema>(
+  demo: DemoScope<S>,
   steps: number,
-  render: (settled: boolean) => void,
 ): StepPlayer {
-  return new StepPlayer({
-    steps,
-    value: state.values.t,
-    onChange: (progress, settled) => {
-      state.values.t = progress;
-      if (settled) state.save();
-      render(settled);
-    },
-  });
+  const player: StepPlayer = demo.bind(
+    't',
+    new StepPlayer({
+      steps,
+      value: demo.values.t as number,
+      onChange: (progress, settled) =>
+        demo.set({ t: progress } as Partial<Values<S>>, { settled, from: player }),
+    }),
+  );
+  return player;
 }
 
 export interface Preset {
@@ -109,11 +113,15 @@ export interface Preset {
 }
 
 /** A labelled row of preset buttons. */
-export function presetRow(caption: Bilingual, presets: readonly Preset[]): HTMLElement {
+export function presetRow<S extends Schema>(
+  demo: DemoScope<S>,
+  caption: Bilingual,
+  presets: readonly Preset[],
+): HTMLElement {
   const title = h('span', { className: 'preset-caption' });
   const buttons = presets.map((preset) => {
     const button = h('button', { type: 'button', className: 'preset' });
-    button.addEventListener('click', preset.apply);
+    demo.listen(button, 'click', preset.apply);
     return { button, preset };
   });
   const row = h(
@@ -129,6 +137,6 @@ export function presetRow(caption: Bilingual, presets: readonly Preset[]): HTMLE
       button.textContent = typeof preset.label === 'string' ? preset.label : t(preset.label);
   };
   render();
-  onPreferencesChange(render);
+  demo.own(onPreferencesChange(render));
   return row;
 }
