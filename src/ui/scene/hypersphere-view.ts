@@ -34,6 +34,8 @@ import {
   STEREOGRAPHIC_INFINITY,
   stereographicProjection,
 } from '../../math/sphere';
+import type { DemoScope } from '../demo/runtime';
+import type { Schema } from '../demo/url-state';
 import { h } from '../shell/dom';
 import { legend } from '../shell/localized';
 import { formatNumber, formatScientific, formatTuple } from '../format/format';
@@ -479,13 +481,30 @@ export class GreatSphereToggles {
 
   /** Shows the spheres `get` gives now (after the state changed elsewhere). */
   sync(): void {
-    const shown = this.get();
-    for (const { name, toggle } of this.toggles) toggle.set(shown.includes(name));
+    this.set(this.get());
+  }
+
+  /** Shows `spheres` pressed and the others not, without calling `set`. */
+  set(spheres: readonly GreatSphere[]): void {
+    for (const { name, toggle } of this.toggles) toggle.set(spheres.includes(name));
   }
 
   dispose(): void {
     for (const { toggle } of this.toggles) toggle.dispose();
   }
+}
+
+/** The GreatSphereToggles for one of a demo's keys (a subset of GREAT_SPHERES), bound to it. */
+export function greatSphereTogglesFor<S extends Schema>(
+  demo: DemoScope<S>,
+  key: keyof S & string,
+): GreatSphereToggles {
+  const shown = () => (demo.values as Record<string, unknown>)[key] as readonly GreatSphere[];
+  return demo.control(
+    key,
+    (_value, input) =>
+      new GreatSphereToggles(shown, input as unknown as (spheres: GreatSphere[]) => void),
+  );
 }
 
 /** A projected distance: plain up to 10⁴, then in powers of ten (points very near −1). */
