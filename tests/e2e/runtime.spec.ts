@@ -180,7 +180,22 @@ function countLeaks(): void {
 }
 
 /** The slides moved onto the runtime so far (the others still mount themselves). */
-const ON_RUNTIME = new Set(['rotations']);
+const ON_RUNTIME = new Set([
+  'commutativity',
+  'complex-numbers',
+  'complex-product',
+  'equivalences',
+  'euler-formula',
+  'lerp-slerp',
+  'quaternion-interpolation',
+  'quaternion-rotation',
+  'quaternion-to-axis-angle',
+  'quaternion-to-matrix',
+  'rotation-order',
+  'rotations',
+  'sphere-rotation',
+  'unit-quaternions',
+]);
 
 test.describe('mounted and disposed 20 times, a demo leaves nothing behind', () => {
   for (const slide of slides.filter((s) => ON_RUNTIME.has(s.slug))) {

@@ -178,6 +178,8 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
   let changed = new Set<string>();
   let cause: RenderInfo['cause'] | null = null;
   let settled = true;
+  /** Whether the address waits for the next render's values. */
+  let unsaved = false;
   let frame = 0;
   let disposed = false;
   let view: DemoView | null = null;
@@ -190,6 +192,9 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
     cause = null;
     changed = new Set();
     view.render(info);
+    // The address after the readouts, so a link copied at any moment reopens what is shown.
+    if (unsaved) url.save();
+    unsaved = false;
     // After the render, which may move what they draw (a camera, say).
     for (const v of views) v.requestRender();
   };
@@ -217,7 +222,7 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
       for (const [key, value] of Object.entries(partial)) apply(key, value, options.from);
       const stillMoving = options.settled === false;
       settled = !stillMoving && animations.size === 0;
-      if (!stillMoving) url.save();
+      if (!stillMoving) unsaved = true;
       schedule('state');
     },
     invalidate: () => schedule('state'),
@@ -263,7 +268,7 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
       const stop = () => {
         if (!animations.delete(tick)) return;
         settled = animations.size === 0;
-        if (settled) url.save();
+        if (settled) unsaved = true;
         schedule('state');
       };
       animations.add(tick);
