@@ -154,6 +154,8 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
   let frame = 0;
   let disposed = false;
   let view: DemoView | null = null;
+  /** A settled change not yet rendered: its address is written again once the render is done. */
+  let saveAfterRender = false;
 
   const flush = (time: number) => {
     frame = 0;
@@ -163,6 +165,9 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
     cause = null;
     changed = new Set();
     view.render(info);
+    // The address waits out its delay from the render, so it never runs ahead of the readouts.
+    if (saveAfterRender) url.save();
+    saveAfterRender = false;
     // After the render, which may move what they draw (a camera, say).
     for (const v of views) v.requestRender();
   };
@@ -191,6 +196,7 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
       const stillMoving = options.settled === false;
       settled = !stillMoving && animations.size === 0;
       if (!stillMoving) url.save();
+      if (!stillMoving) saveAfterRender = true;
       schedule('state');
     },
     invalidate: () => schedule('state'),
@@ -237,6 +243,7 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
         if (!animations.delete(tick)) return;
         settled = animations.size === 0;
         if (settled) url.save();
+        if (settled) saveAfterRender = true;
         schedule('state');
       };
       animations.add(tick);

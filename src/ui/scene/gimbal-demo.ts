@@ -18,8 +18,7 @@ import {
 } from '../../math/gimbal';
 import { h } from '../shell/dom';
 import { formatAngle, radiansToUnits } from '../format/format';
-import { heading, legend } from '../shell/localized';
-import { onPreferencesChange } from '../shell/preferences';
+import { actionButton, heading, legend } from '../shell/localized';
 import {
   GimbalRig,
   LOCK_THRESHOLD,
@@ -28,20 +27,12 @@ import {
   tracedPoint,
   type Angles,
 } from './gimbal-rig';
-import type { DemoContext } from '../shell/shell';
 import { t, type Bilingual } from '../shell/strings';
 import { angle, boolean, choice } from '../demo/url-state';
-import { AngleSlider } from '../widgets/angle-slider';
-import { Choice, Toggle } from '../widgets/controls';
+import type { DemoScope, RenderInfo } from '../demo/runtime';
+import { angleSliderFor, type AngleSlider } from '../widgets/angle-slider';
+import { Choice, toggleFor } from '../widgets/controls';
 import { QuaternionReadout } from '../widgets/readouts';
-
-export interface GimbalValues {
-  seq: AxisOrder;
-  alpha: number;
-  beta: number;
-  gamma: number;
-  traces: boolean;
-}
 
 /** The URL fields of a gimbal demo, with the slide's defaults (angles in radians). */
 export function gimbalFields(defaults: {
@@ -59,6 +50,9 @@ export function gimbalFields(defaults: {
     traces: boolean({ default: true }),
   };
 }
+
+/** The state's key for each ring's angle, outer to inner. */
+const RING_KEYS = ['alpha', 'beta', 'gamma'] as const;
 
 const RING_PLACE: readonly Bilingual[] = [
   { pt: 'anel externo', en: 'outer ring' },
@@ -91,13 +85,15 @@ export interface GimbalDemoOptions {
   readonly view?: { readonly azimuth: number; readonly elevation: number };
   /** Name the rings' motions (guinada, arfagem, rolagem) in the 3D view too. */
   readonly motionNames?: boolean;
-  /** After every change of the angles or the sequence (the slide's own readouts follow). */
-  readonly onChange?: (demo: GimbalDemo) => void;
   /** After the reader picks a sequence in the selector. */
   readonly onSequenceChosen?: () => void;
 }
 
-export class GimbalDemo {
+/** The state a gimbal demo reads and sets (`gimbalFields`). */
+export type GimbalSchema = ReturnType<typeof gimbalFields>;
+
+/** A gimbal demo in a slide's runtime: the slide calls `render` first in its own render. */
+export class GimbalDemo<S extends GimbalSchema = GimbalSchema> {
   readonly rig: GimbalRig;
   /** The orientation of the airplane (gl-matrix order), kept up to date. */
   readonly orientation = new Float64Array(4);
@@ -106,66 +102,61 @@ export class GimbalDemo {
   readonly buttons: HTMLElement;
   readonly lockReadout: HTMLElement;
   readonly orientationReadout: HTMLElement;
-  private readonly sequence: Choice<AxisOrder>;
   private readonly sliders: AngleSlider[];
-  private readonly badges: HTMLElement[];
+  private readonly badges: HTMLElement[] = [];
   private readonly tags: HTMLElement[] = [];
-  private readonly traces: Toggle;
-  private readonly quaternion = new QuaternionReadout();
+  private readonly quaternion: QuaternionReadout;
   private readonly meter: HTMLMeterElement;
   private readonly meterText: HTMLElement;
   private readonly status: HTMLElement;
   private readonly anglesLine: HTMLElement;
   private readonly productLine: HTMLElement;
   private readonly tracesNote: HTMLElement;
-  private readonly unsubscribe: () => void;
   private readonly frames: readonly [quat, quat, quat] = [
     new Float64Array(4),
     new Float64Array(4),
     new Float64Array(4),
   ];
+  private readonly demo: DemoScope<GimbalSchema>;
 
-  constructor(
-    private readonly context: DemoContext,
-    private readonly values: GimbalValues,
-    private readonly save: () => void,
-    private readonly options: GimbalDemoOptions,
-  ) {
-    this.rig = new GimbalRig(context.stage, {
-      label: options.label,
-      order: values.seq,
-      angles: this.angles(),
-      traces: values.traces,
-      motionNames: options.motionNames ?? false,
-      ...(options.view ? { view: options.view } : {}),
-      onDrag: (angles) => {
-        [values.alpha, values.beta, values.gamma] = angles;
-        this.sliders.forEach((slider, k) => slider.set(angles[k] as number));
-        this.render();
-        this.save();
-      },
-      onDragEnd: () => this.save(),
-    });
-
-    this.sequence = new Choice<AxisOrder>(
-      { pt: 'Sequência (intrínseca)', en: 'Sequence (intrinsic)' },
-      AXIS_ORDERS.map((order) => ({
-        value: order,
-        label: isProperEuler(order)
-          ? { pt: `${order} — Euler próprio`, en: `${order} — proper Euler` }
-          : { pt: `${order} — Tait–Bryan`, en: `${order} — Tait–Bryan` },
-      })),
-      values.seq,
-      (order) => {
-        this.setSequence(order);
-        options.onSequenceChosen?.();
-      },
+  /** `scope`: the slide's, whose state has the gimbal's fields (and maybe more). */
+  constructor(scope: DemoScope<S>, options: GimbalDemoOptions) {
+    // Sound: the gimbal reads and sets only its own keys, which every such state has.
+    const demo = scope as unknown as DemoScope<GimbalSchema>;
+    this.demo = demo;
+    const values = demo.values;
+    this.rig = demo.own(
+      new GimbalRig(demo.context.stage, {
+        label: options.label,
+        order: values.seq,
+        angles: this.angles(),
+        traces: values.traces,
+        motionNames: options.motionNames ?? false,
+        ...(options.view ? { view: options.view } : {}),
+        onDrag: ([alpha, beta, gamma]) => demo.set({ alpha, beta, gamma }),
+      }),
     );
-    this.sequenceControl = this.sequence.element;
 
-    this.badges = [];
+    this.sequenceControl = demo.control(
+      'seq',
+      (order, input) =>
+        new Choice<AxisOrder>(
+          { pt: 'Sequência (intrínseca)', en: 'Sequence (intrinsic)' },
+          AXIS_ORDERS.map((order) => ({
+            value: order,
+            label: isProperEuler(order)
+              ? { pt: `${order} — Euler próprio`, en: `${order} — proper Euler` }
+              : { pt: `${order} — Tait–Bryan`, en: `${order} — Tait–Bryan` },
+          })),
+          order,
+          (chosen) => {
+            input(chosen);
+            options.onSequenceChosen?.();
+          },
+        ),
+    ).element;
+
     this.sliders = ([0, 1, 2] as const).map((k) => {
-      const key = (['alpha', 'beta', 'gamma'] as const)[k];
       // The label follows the sequence: read through getters at every render.
       const label: Bilingual = {
         get pt() {
@@ -175,16 +166,7 @@ export class GimbalDemo {
           return ringLabel(values.seq, k).en;
         },
       };
-      const slider = new AngleSlider({
-        label,
-        minRadians: -Math.PI,
-        maxRadians: Math.PI,
-        valueRadians: values[key],
-        onInput: (radians) => {
-          values[key] = radians;
-          this.changed();
-        },
-      });
+      const slider = angleSliderFor(demo, RING_KEYS[k], { label });
       // The ring's colour (its axis's) and number beside its name (colour is never the only cue).
       const tag = h('span', { className: 'ring-tag', 'aria-hidden': 'true' }, `${k + 1}`);
       this.tags.push(tag);
@@ -202,32 +184,16 @@ export class GimbalDemo {
       ...this.sliders.map((s) => s.element),
     );
 
-    const button = (text: Bilingual, action: () => void) => {
-      const element = h('button', { type: 'button' });
-      element.addEventListener('click', action);
-      const render = () => (element.textContent = t(text));
-      render();
-      onPreferencesChange(render);
-      return element;
-    };
-    this.traces = new Toggle(
-      { pt: 'Mostrar os caminhos', en: 'Show the paths' },
-      values.traces,
-      (on) => {
-        values.traces = on;
-        this.rig.setTraces(on);
-        this.render();
-        this.save();
-      },
-    );
     this.buttons = h(
       'div',
       { className: 'button-row' },
-      button({ pt: 'Levar ao travamento', en: 'Go to the lock' }, () =>
-        this.setAngles([values.alpha, nearestLockBeta(values.beta, values.seq), values.gamma]),
+      actionButton({ pt: 'Levar ao travamento', en: 'Go to the lock' }, () =>
+        demo.set({ beta: nearestLockBeta(values.beta, values.seq) }),
       ),
-      button({ pt: 'Zerar os ângulos', en: 'Reset the angles' }, () => this.setAngles([0, 0, 0])),
-      this.traces.element,
+      actionButton({ pt: 'Zerar os ângulos', en: 'Reset the angles' }, () =>
+        demo.set({ alpha: 0, beta: 0, gamma: 0 }),
+      ),
+      toggleFor(demo, 'traces', { pt: 'Mostrar os caminhos', en: 'Show the paths' }).element,
     );
 
     // The distance to the lock.
@@ -255,6 +221,7 @@ export class GimbalDemo {
 
     this.productLine = h('p', { className: 'readout-line formula-line' });
     this.tracesNote = h('p', { className: 'readout-caption traces-note' });
+    this.quaternion = demo.own(new QuaternionReadout());
     this.orientationReadout = h(
       'section',
       {},
@@ -263,51 +230,21 @@ export class GimbalDemo {
       this.quaternion.element,
       this.tracesNote,
     );
-
-    this.unsubscribe = onPreferencesChange(() => this.render());
-    this.render();
   }
 
   /** The angles (α, β, γ) in radians. */
   angles(): Angles {
-    return [this.values.alpha, this.values.beta, this.values.gamma];
+    const { alpha, beta, gamma } = this.demo.values;
+    return [alpha, beta, gamma];
   }
 
-  /** Sets the sequence (e.g. from a preset): the rig, the sliders' names and the readouts follow. */
-  setSequence(order: AxisOrder): void {
-    this.values.seq = order;
-    this.sequence.set(order);
-    this.rig.setOrder(order);
-    this.changed();
-  }
-
-  /** Sets all three angles at once (radians, each kept in [−π, π]). */
-  setAngles(angles: Angles): void {
-    this.values.alpha = wrapAngle(angles[0]);
-    this.values.beta = wrapAngle(angles[1]);
-    this.values.gamma = wrapAngle(angles[2]);
-    this.sliders.forEach((slider, k) => slider.set(this.angles()[k] as number));
-    this.changed();
-  }
-
-  dispose(): void {
-    this.unsubscribe();
-    this.rig.dispose();
-    this.sequence.dispose();
-    this.traces.dispose();
-    this.quaternion.dispose();
-    for (const slider of this.sliders) slider.dispose();
-  }
-
-  private changed(): void {
-    this.rig.setAngles(this.angles());
-    this.render();
-    this.save();
-  }
-
-  private render(): void {
-    const order = this.values.seq;
+  /** Moves the rig to the state and writes the readouts (announced once settled). */
+  render({ changed, settled }: RenderInfo): void {
+    const order = this.demo.values.seq;
     const angles = this.angles();
+    if (changed.has('seq')) this.rig.setOrder(order);
+    if (RING_KEYS.some((key) => changed.has(key))) this.rig.setAngles(angles);
+    if (changed.has('traces')) this.rig.setTraces(this.demo.values.traces);
     // Re-render the sliders' labels and colours (they follow the sequence).
     this.sliders.forEach((slider, k) => slider.set(angles[k] as number));
     this.tags.forEach((tag, k) => {
@@ -378,7 +315,7 @@ export class GimbalDemo {
         : '';
     });
     const traced = tracedPoint(order).name;
-    this.tracesNote.textContent = this.values.traces
+    this.tracesNote.textContent = this.demo.values.traces
       ? t(
           {
             pt: 'Caminhos {point}: girando só α (escuro, contínuo) e só γ (magenta, tracejado). No travamento os dois coincidem.',
@@ -387,7 +324,7 @@ export class GimbalDemo {
           { point: t(traced) },
         )
       : '';
-    this.context.announce(`${this.meterText.textContent}. ${this.status.textContent}`);
-    this.options.onChange?.(this);
+    if (settled)
+      this.demo.context.announce(`${this.meterText.textContent}. ${this.status.textContent}`);
   }
 }

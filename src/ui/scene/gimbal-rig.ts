@@ -128,10 +128,8 @@ export interface GimbalRigOptions {
   readonly view?: { readonly azimuth: number; readonly elevation: number };
   /** Add the airplane's motion names (guinada, arfagem, rolagem) to the rings' labels. */
   readonly motionNames?: boolean;
-  /** A ring was dragged: the new angles (the middle one may have snapped onto a lock). */
+  /** A ring was dragged (or turned by a key): the new angles (the middle one may have snapped). */
   readonly onDrag: (angles: Angles) => void;
-  /** A drag ended (time to save the state). */
-  readonly onDragEnd: () => void;
 }
 
 /** What the end-to-end tests use to drive the rig (documented test hook; see tests/e2e). */
@@ -594,7 +592,6 @@ export class GimbalRig {
     const canvas = this.stage?.canvas;
     if (canvas) canvas.style.cursor = this.hovered === null ? '' : 'grab';
     this.stage?.requestRender();
-    this.options.onDragEnd();
   }
 
   /** ←/→ turn the selected ring, ↑/↓ select the ring outside or inside it; the page keeps them. */
