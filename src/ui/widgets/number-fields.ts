@@ -15,6 +15,7 @@ export class NumberFields {
   private errorText: Bilingual | null = null;
   /** The fields' text as last written, to tell an edit from a look. */
   private shown = '';
+  private readonly unsubscribe: () => void;
 
   constructor(labels: readonly string[], className: string, onCommit: () => void) {
     const errorId = uid('fields-error');
@@ -58,7 +59,12 @@ export class NumberFields {
       const next = event.relatedTarget as Node | null;
       if (!next || !this.element.contains(next)) commitIfChanged();
     });
-    onPreferencesChange(() => this.renderError());
+    this.unsubscribe = onPreferencesChange(() => this.renderError());
+  }
+
+  /** Stops following the language (the error line is written in it). */
+  dispose(): void {
+    this.unsubscribe();
   }
 
   /** The typed numbers, or null (and the bad fields marked) when one is not a number. */
