@@ -39,6 +39,8 @@ export interface ModelStage {
   readonly stage: Stage | null;
   /** Redraws, re-reading the models' rotations, axes and labels. */
   refresh(): void;
+  /** The same as `refresh` (so that a demo can own the stage as a view). */
+  requestRender(): void;
   dispose(): void;
 }
 
@@ -171,6 +173,7 @@ export function createModelStage(
   return {
     stage,
     refresh,
+    requestRender: refresh,
     dispose: () => stage?.dispose(),
   };
 }

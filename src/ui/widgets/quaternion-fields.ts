@@ -4,12 +4,21 @@
  * so the demo never reorders by hand. Any quaternion: nothing is normalized here.
  */
 import type { ReadonlyQuat } from 'gl-matrix';
+import type { DemoScope } from '../demo/runtime';
+import type { QuatTuple, Schema, Values } from '../demo/url-state';
+import { h } from '../shell/dom';
+import { legend, paragraph } from '../shell/localized';
+import { onPreferencesChange } from '../shell/preferences';
+import type { Bilingual } from '../shell/strings';
 import { NumberFields } from './number-fields';
 
 const SUBSCRIPTS = ['₀', '₁', '₂', '₃'];
 
 export class QuaternionFields {
   readonly fields: NumberFields;
+  /** What `set` last showed, shown again (in the new decimal mark) when the language changes. */
+  private value: ReadonlyQuat | null = null;
+  private readonly unsubscribe: () => void;
 
   /** `name` is the quaternion's letter (p, q, r); `limit` bounds each component (typed). */
   constructor(
@@ -22,6 +31,9 @@ export class QuaternionFields {
       'quaternion-fields',
       onCommit,
     );
+    this.unsubscribe = onPreferencesChange(() => {
+      if (this.value) this.write(this.value);
+    });
   }
 
   get element(): HTMLElement {
@@ -51,4 +63,53 @@ export class QuaternionFields {
   write(q: ReadonlyQuat, digits = 3, force = false): void {
     this.fields.write([q[3], q[0], q[1], q[2]], digits, force);
   }
+
+  /** Shows q, the field being typed in kept (as a control bound to a demo's key). */
+  set(q: ReadonlyQuat): void {
+    this.value = q;
+    this.write(q);
+  }
+
+  dispose(): void {
+    this.unsubscribe();
+  }
+}
+
+/** A demo's keys that hold a quaternion. */
+export type QuaternionKey<S extends Schema> = {
+  [K in keyof S]: Values<S>[K] extends QuatTuple ? K : never;
+}[keyof S] &
+  string;
+
+/**
+ * The fields of some of a demo's quaternion keys (each named after its key), in a fieldset under
+ * `legend`, then `caption` and `after`. What is typed sets the key; each key's value is shown
+ * wherever it was set from (the field being typed in is kept as typed).
+ */
+export function quaternionFieldset<S extends Schema>(
+  demo: DemoScope<S>,
+  keys: readonly QuaternionKey<S>[],
+  options: { readonly limit: number; readonly legend: Bilingual; readonly caption: Bilingual },
+  ...after: HTMLElement[]
+): HTMLElement {
+  const editors = keys.map((key) => {
+    const fields: QuaternionFields = new QuaternionFields(
+      key,
+      () => {
+        const typed = fields.read();
+        if (typed) demo.set({ [key]: typed } as Partial<Values<S>>);
+      },
+      options.limit,
+    );
+    fields.set(demo.values[key] as QuatTuple);
+    return demo.bind(key, fields);
+  });
+  return h(
+    'fieldset',
+    {},
+    legend(options.legend),
+    ...editors.map((e) => e.element),
+    paragraph(options.caption, 'readout-caption'),
+    ...after,
+  );
 }
