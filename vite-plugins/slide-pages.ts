@@ -3,16 +3,79 @@
  * - one HTML entry per slide at `slides/<slug>/index.html`, generated from `vite-plugins/slide.html`
  *   (no HTML file per slide is kept on disk; the dev server serves the same page);
  * - the title page's table of contents, rendered into `index.html` at build time, so the title page
- *   needs no JavaScript.
+ *   needs no JavaScript;
+ * - every page's one style sheet (slides, title, playground): the shared `src/ui/site.css`, then
+ *   the sheets of the modules its script imports and its own (`pageSheets`, `withPageSheet`).
  */
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { existsSync, readFileSync } from 'node:fs';
+import { dirname, relative, resolve } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
 import { parts, slidePath, slides, type Slide } from '../src/slides/manifest.ts';
 import { readSlideText } from './slide-text.ts';
 
 const TEMPLATE = resolve(import.meta.dirname, 'slide.html');
 const TOC_MARKER = '<!-- table-of-contents -->';
+const SHARED_SHEET = '<link rel="stylesheet" href="/src/ui/site.css" />';
+
+/** The source files a TypeScript module imports (statically or with `import()`), resolved. */
+function importsOf(file: string): string[] {
+  const source = readFileSync(file, 'utf8');
+  const specifiers = [
+    ...source.matchAll(
+      /(?:^|[^\w$.])(?:import|export)\s*(?:[\w$*{}\s,]+?\s*from\s*)?['"](\.{1,2}\/[^'"]+)['"]/g,
+    ),
+    ...source.matchAll(/\bimport\(\s*['"](\.{1,2}\/[^'"]+)['"]\s*\)/g),
+  ].map((match) => resolve(dirname(file), match[1] ?? ''));
+  return specifiers.flatMap((path) => {
+    const found = [path, `${path}.ts`, path.replace(/\.js$/, '.ts')].find(
+      (candidate) => candidate.endsWith('.ts') && existsSync(candidate),
+    );
+    return found ? [found] : [];
+  });
+}
+
+/**
+ * The style sheets a page's script needs, in the order they are linked (after the shared sheet):
+ * the sheet beside each module it imports, `<module>.css` next to `<module>.ts` (a widget's style
+ * comes with the widget, to the pages that use it), each after the sheets of what it imports; then
+ * the `style.css` of the entry's folder (a slide's own rules, which no other page loads). Paths
+ * are relative to `root`.
+ */
+export function pageSheets(root: string, entry: string): string[] {
+  const sheets: string[] = [];
+  const seen = new Set<string>();
+  const visit = (file: string) => {
+    if (seen.has(file)) return;
+    seen.add(file);
+    importsOf(file).forEach(visit);
+    const sheet = file.replace(/\.ts$/, '.css');
+    if (existsSync(sheet)) sheets.push(sheet);
+  };
+  visit(entry);
+  const own = resolve(dirname(entry), 'style.css');
+  if (existsSync(own)) sheets.push(own);
+  return sheets.map((sheet) => relative(root, sheet).split('\\').join('/'));
+}
+
+const PAGE_SHEET = /\.page\.css$/;
+
+/**
+ * `html` with its one style sheet: the shared sheet's link becomes a link to `<entry>.page.css`
+ * (beside the page's module script, served by this plugin), which imports the shared sheet and then
+ * `pageSheets` in order. One sheet per page, so the cascade is the order written here (Vite would
+ * order separate links by the chunks they land in).
+ */
+export function withPageSheet(html: string): string {
+  const script = /<script type="module" src="\/([^"]+)\.ts"><\/script>/.exec(html)?.[1];
+  if (!script || !html.includes(SHARED_SHEET)) return html;
+  return html.replace(SHARED_SHEET, `<link rel="stylesheet" href="/${script}.page.css" />`);
+}
+
+/** The page sheet of the module script `entry` (a path relative to `root`): its @imports. */
+export function pageSheet(root: string, entry: string): string {
+  const sheets = ['src/ui/site.css', ...pageSheets(root, resolve(root, entry))];
+  return sheets.map((sheet) => `@import '/${sheet}';\n`).join('');
+}
 
 /** HTML-escapes text that goes into a page (titles are data, never markup). */
 export function escapeHtml(text: string): string {
@@ -108,16 +171,21 @@ export function slidePages(root: string): Plugin {
       return { build: { rollupOptions: { input } } };
     },
     resolveId(id) {
-      return ids.has(id) ? id : null;
+      if (PAGE_SHEET.test(id) && id.startsWith('/') && !id.startsWith(root))
+        return resolve(root, id.slice(1));
+      return ids.has(id) || PAGE_SHEET.test(id) ? id : null;
     },
     load(id) {
+      if (PAGE_SHEET.test(id))
+        return pageSheet(root, relative(root, id).replace(PAGE_SHEET, '.ts'));
       const index = ids.get(id);
       return index === undefined ? null : pageFor(index);
     },
     transformIndexHtml: {
       order: 'pre',
       handler(html) {
-        return html.includes(TOC_MARKER) ? html.replace(TOC_MARKER, tableOfContents()) : html;
+        const page = withPageSheet(html);
+        return page.includes(TOC_MARKER) ? page.replace(TOC_MARKER, tableOfContents()) : page;
       },
     },
     configureServer(server: ViteDevServer) {
