@@ -101,6 +101,11 @@ export interface DemoScope<S extends Schema> {
    * render, until it returns false or the animation is stopped; then renders once settled.
    */
   animate(step: (elapsed: number) => unknown): Animation;
+  /**
+   * Calls `use` with what `pending` gives (a module loaded on demand) and owns what it returns,
+   * unless the demo was disposed meanwhile: then `use` is not called and the promise gives null.
+   */
+  load<T, R extends Owned | null>(pending: Promise<T>, use: (value: T) => R): Promise<R | null>;
 }
 
 export interface DemoView {
@@ -248,6 +253,10 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
         },
         stop,
       };
+    },
+    async load(pending, use) {
+      const value = await pending;
+      return disposed ? null : scope.own(use(value));
     },
   };
 
