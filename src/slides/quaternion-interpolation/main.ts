@@ -114,33 +114,30 @@ mountDemo({
     };
 
     // ——— Controls ———
-    const pAngle = angleSliderFor(demo, 'pa', { label: { pt: 'Ângulo de p', en: 'Angle of p' } });
-    const qAngle = angleSliderFor(demo, 'qa', { label: { pt: 'Ângulo de q', en: 'Angle of q' } });
-    const pPoint = demo.own(
-      new SpherePointSliders(
-        { pt: 'Eixo de p', en: 'Axis of p' },
-        values.plon,
-        values.plat,
-        (lon, lat) => demo.set({ plon: lon, plat: lat }),
-        { title: { pt: 'p: eixo e ângulo', en: 'p: axis and angle' }, extra: [pAngle.element] },
-      ),
-    );
+    /** A key's axis (longitude, latitude) and angle, in one fieldset, and what `extra` adds. */
+    const keySliders = (name: 'p' | 'q', ...extra: HTMLElement[]) => {
+      const angle = angleSliderFor(demo, `${name}a`, {
+        label: { pt: `Ângulo de ${name}`, en: `Angle of ${name}` },
+      });
+      return demo.own(
+        new SpherePointSliders(
+          { pt: `Eixo de ${name}`, en: `Axis of ${name}` },
+          values[`${name}lon`],
+          values[`${name}lat`],
+          (lon, lat) => demo.set({ [`${name}lon`]: lon, [`${name}lat`]: lat }),
+          {
+            title: { pt: `${name}: eixo e ângulo`, en: `${name}: axis and angle` },
+            extra: [angle.element, ...extra],
+          },
+        ),
+      );
+    };
+    const pPoint = keySliders('p');
     const negate = actionButton(
       { pt: 'Trocar q por −q (ângulo ± 360°)', en: 'Replace q by −q (angle ± 360°)' },
       () => demo.set({ qa: values.qa > 0 ? values.qa - TURN : values.qa + TURN }),
     );
-    const qPoint = demo.own(
-      new SpherePointSliders(
-        { pt: 'Eixo de q', en: 'Axis of q' },
-        values.qlon,
-        values.qlat,
-        (lon, lat) => demo.set({ qlon: lon, qlat: lat }),
-        {
-          title: { pt: 'q: eixo e ângulo', en: 'q: axis and angle' },
-          extra: [qAngle.element, h('div', { className: 'button-row' }, negate)],
-        },
-      ),
-    );
+    const qPoint = keySliders('q', h('div', { className: 'button-row' }, negate));
     const shortest = demo.own(
       new Toggle(
         {
