@@ -173,6 +173,7 @@ mountDemo({
       typed = true;
       set(read);
     });
+    demo.own(fields);
     const set = (scalarFirstValues: readonly number[]) => {
       const [q0 = 0, q1 = 0, q2 = 0, q3 = 0] = scalarFirstValues.map((x) => x + 0);
       demo.set({ q0, q1, q2, q3 });

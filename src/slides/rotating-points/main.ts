@@ -236,6 +236,7 @@ mountDemo({
         ) as [number, number, number],
       });
     });
+    demo.own(axisFields);
     const pointFields = new NumberFields(['vx', 'vy', 'vz'], 'point-fields', () => {
       const typed = pointFields.read();
       if (!typed) return;
@@ -249,6 +250,7 @@ mountDemo({
       pointFields.fail(null);
       demo.set({ v: [typed[0] as number, typed[1] as number, typed[2] as number] });
     });
+    demo.own(pointFields);
     const angleSlider = angleSliderFor(demo, 'angle', { label: { pt: 'Ângulo θ', en: 'Angle θ' } });
     const play = progressPlayerFor(demo, 't', { seconds: SECONDS });
     const progress = progressSliderFor(demo, 't', play, {

@@ -52,3 +52,6 @@ export function readoutLine(label: string, value: string, className = ''): HTMLP
     value,
   );
 }
+
+/** What takes the keys a page would otherwise use (typing, choosing). */
+export const EDITABLE = 'input, select, textarea, [contenteditable=""], [contenteditable="true"]';

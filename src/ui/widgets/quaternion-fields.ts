@@ -72,6 +72,7 @@ export class QuaternionFields {
 
   dispose(): void {
     this.unsubscribe();
+    this.fields.dispose();
   }
 }
 
