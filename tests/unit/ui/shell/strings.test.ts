@@ -86,8 +86,11 @@ const EN_LITERAL = /\ben: '((?:[^'\\\n]|\\.)*)'/g;
 describe('the site’s wording', () => {
   // Every piece of text a reader sees, by where it comes from, in each language.
   const texts: { where: string; pt: string; en: string }[] = [];
-  for (const slide of slides) {
-    const file = resolve(root, 'src/slides', slide.slug, 'text.md');
+  const prose = [
+    ...slides.map((slide) => resolve(root, 'src/slides', slide.slug, 'text.md')),
+    resolve(root, 'src/playground/text.md'),
+  ];
+  for (const file of prose) {
     const text = parseSlideText(readFileSync(file, 'utf8'), file);
     texts.push({ where: file, pt: visibleText(text.pt), en: visibleText(text.en) });
   }
@@ -96,7 +99,7 @@ describe('the site’s wording', () => {
     texts.push({ where: `manifest: ${item.title.en}`, pt: item.summary.pt, en: item.summary.en });
   }
   for (const [key, text] of Object.entries(STRINGS)) texts.push({ where: key, ...text });
-  for (const page of ['index.html', 'playground/index.html']) {
+  for (const page of ['index.html']) {
     const html = readFileSync(resolve(root, page), 'utf8').replace(/<head>[\s\S]*?<\/head>/, '');
     // Each language's elements; the prose of both is checked for quotes, the Portuguese for words.
     const pt = [...html.matchAll(/<(\w+)[^>]*data-lang="pt"[^>]*>([\s\S]*?)<\/\1>/g)];
@@ -107,7 +110,8 @@ describe('the site’s wording', () => {
       en: en.map((m) => visibleText(m[2] ?? '')).join(' '),
     });
   }
-  for (const file of sources(resolve(root, 'src'))) {
+  // The pages generated besides the slides (the playground) have their words in vite.config.ts.
+  for (const file of [...sources(resolve(root, 'src')), resolve(root, 'vite.config.ts')]) {
     const source = readFileSync(file, 'utf8');
     const literals = (pattern: RegExp) =>
       [...source.matchAll(pattern)].map((m) => m[1]).join(' | ');
