@@ -8,6 +8,7 @@
  * canvas after the ring has turned by `turn`, so a test can drag that point along its arc.
  */
 import { expect, test, type Page } from '@playwright/test';
+import { afterRender } from './frames';
 import { watchConsole } from './console';
 import { colourAt, coloursAt, distinctColours } from './pixels';
 
@@ -312,6 +313,7 @@ test.describe('at the lock α and γ do the same thing', () => {
   async function orientationAfter(page: Page, alpha: string, gamma: string) {
     await typeAngle(page, 1, alpha);
     await typeAngle(page, 3, gamma);
+    await afterRender(page);
     return {
       matrix: await page.locator('.lock-matrices .matrix-readout').first().innerText(),
       quaternion: await page.locator('.quaternion-readout').innerText(),

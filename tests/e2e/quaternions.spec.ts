@@ -4,6 +4,7 @@
  * library's `hamilton`, and composing rotations in both orders.
  */
 import { expect, test, type Locator, type Page } from '@playwright/test';
+import { afterRender } from './frames';
 import {
   angle4D,
   hamilton,
@@ -373,6 +374,7 @@ test.describe('quaternion-rotation', () => {
     await expect(page.locator('.order-verdict')).toContainText('q₂q₁ ≠ ±q₁q₂: different rotations');
     // The same axis: both orders agree.
     await page.getByRole('button', { name: 'a₂ = a₁ (same axis)' }).click();
+    await afterRender(page);
     const same = await chosen(page).innerText();
     await swap.click();
     await expect(chosen(page)).toHaveText(same);
