@@ -33,10 +33,9 @@ import { createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
-import { ProgressPlayer } from '../../ui/widgets/progress-player';
+import { progressPlayerFor, progressSliderFor } from '../../ui/widgets/progress-player';
 import { prefersReducedMotion } from '../../ui/widgets/controls';
 import { MatrixReadout } from '../../ui/widgets/readouts';
-import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import { RadioButtons } from '../../ui/widgets/radio-buttons';
 
 const LETTERS = ['x', 'y', 'z'] as const;
@@ -272,32 +271,12 @@ mountDemo({
         { step: String(step), percent: String(percent) },
       );
     };
-    const progress = demo.control(
-      't',
-      (value, input) =>
-        new ProgressSlider({
-          label: { pt: 'Andamento das três rotações', en: 'Progress through the three turns' },
-          max: 3,
-          step: 0.01,
-          value,
-          describe: stepWords,
-          onInput: (next) => {
-            play.stop();
-            input(next);
-          },
-        }),
-    );
-
-    const play = demo.own(
-      new ProgressPlayer({
-        max: 3,
-        seconds: 3 * SECONDS_PER_STEP,
-        get: () => values.t,
-        set: (t) => demo.set({ t }, { settled: false }),
-        frame: () => {},
-        stopped: () => demo.set({ t: values.t }),
-      }),
-    );
+    const play = progressPlayerFor(demo, 't', { seconds: 3 * SECONDS_PER_STEP });
+    const progress = progressSliderFor(demo, 't', play, {
+      label: { pt: 'Andamento das três rotações', en: 'Progress through the three turns' },
+      step: 0.01,
+      describe: stepWords,
+    });
     const stepButton = (text: Bilingual, target: () => number) =>
       actionButton(text, () => {
         play.stop();

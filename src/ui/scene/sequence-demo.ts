@@ -99,6 +99,7 @@ export function stepPlayerFor<S extends SequenceSchema>(
     new StepPlayer({
       steps,
       value: demo.values.t as number,
+      animate: (step) => demo.animate(step),
       onChange: (progress, settled) =>
         demo.set({ t: progress } as Partial<Values<S>>, { settled, from: player }),
     }),

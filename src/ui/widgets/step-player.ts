@@ -1,9 +1,11 @@
 /**
  * Plays a sequence of turns step by step: a progress p in [0, n] (1.5 = the first turn done and
  * half of the second), with buttons for the start, the previous and next step, play/pause, and a
- * slider to scrub. A frame loop runs only while something moves; with reduced motion asked for,
- * steps jump instead of turning, and play goes one step a second.
+ * slider to scrub. It moves on the demo's animation, which runs frames only while something
+ * moves; with reduced motion asked for, steps jump instead of turning, and play goes one step a
+ * second.
  */
+import type { Animation } from '../demo/runtime';
 import { h } from '../shell/dom';
 import { formatNumber } from '../format/format';
 import { onPreferencesChange } from '../shell/preferences';
@@ -18,6 +20,8 @@ export interface StepPlayerOptions {
   readonly onChange: (progress: number, settled: boolean) => void;
   /** Seconds a turn takes while playing. */
   readonly secondsPerStep?: number;
+  /** Runs `step(elapsed ms)` once a frame until it returns false or is stopped (`demo.animate`). */
+  readonly animate: (step: (elapsed: number) => boolean) => Pick<Animation, 'stop'>;
 }
 
 /** Progress is kept to two decimals when it settles, as the address stores it. */
@@ -32,8 +36,7 @@ export class StepPlayer {
   private value: number;
   /** 'play' runs to the end; a number is the step a button asked to go to. */
   private motion: 'play' | number | null = null;
-  private frame = 0;
-  private last = 0;
+  private animation: Pick<Animation, 'stop'> | null = null;
   private held = 0;
   private readonly unsubscribe: () => void;
 
@@ -105,7 +108,7 @@ export class StepPlayer {
   }
 
   dispose(): void {
-    cancelAnimationFrame(this.frame);
+    this.animation?.stop();
     this.play.dispose();
     this.unsubscribe();
   }
@@ -124,16 +127,21 @@ export class StepPlayer {
   private start(motion: 'play' | number): void {
     this.motion = motion;
     this.play.set(motion === 'play');
-    this.last = 0;
     this.held = 0;
-    cancelAnimationFrame(this.frame);
-    this.frame = requestAnimationFrame((time) => this.tick(time));
+    this.animation?.stop();
+    let last = 0;
+    this.animation = this.options.animate((elapsed) => {
+      const seconds = Math.min(0.25, (elapsed - last) / 1000);
+      last = elapsed;
+      return this.tick(seconds);
+    });
   }
 
   /** Stops moving; `settle` reports the final progress (rounded, as saved). */
   private stop(settle = true): void {
     const moving = this.motion !== null;
-    cancelAnimationFrame(this.frame);
+    this.animation?.stop();
+    this.animation = null;
     this.motion = null;
     this.play.set(false);
     if (moving && settle) this.settle();
@@ -151,9 +159,8 @@ export class StepPlayer {
     this.options.onChange(this.value, settled);
   }
 
-  private tick(time: number): void {
-    const seconds = this.last ? Math.min(0.25, (time - this.last) / 1000) : 0;
-    this.last = time;
+  /** One frame's move, `seconds` after the last; false once the motion has ended. */
+  private tick(seconds: number): boolean {
     const perStep = this.options.secondsPerStep ?? 1.6;
     let next = this.value;
     if (this.motion === 'play') {
@@ -168,7 +175,7 @@ export class StepPlayer {
       if (next >= this.steps) {
         this.value = this.steps;
         this.stop();
-        return;
+        return false;
       }
     } else if (typeof this.motion === 'number') {
       const target = this.motion;
@@ -177,11 +184,11 @@ export class StepPlayer {
       if (next === target) {
         this.value = target;
         this.stop();
-        return;
+        return false;
       }
     }
     this.apply(next, false);
-    this.frame = requestAnimationFrame((t) => this.tick(t));
+    return true;
   }
 
   private render(): void {
