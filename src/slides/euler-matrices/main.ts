@@ -33,7 +33,7 @@ import { mountDemo } from '../../ui/demo/runtime';
 import { h } from '../../ui/shell/dom';
 import { formatAngle, formatNumber } from '../../ui/format/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
-import { axisLabels, createStage } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, boolean, choice, defineState } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
@@ -99,8 +99,7 @@ mountDemo({
             _frame: FrameInfo,
             viewProjection: mat4,
           ) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             renderer.begin(viewProjection);
             renderer.draw(airplane, orientation);
             renderer.draw(bodyAxes, orientation);

@@ -29,7 +29,7 @@ import { mountDemo } from '../../ui/demo/runtime';
 import { h } from '../../ui/shell/dom';
 import { formatAngle } from '../../ui/format/format';
 import { actionButton, heading, legend } from '../../ui/shell/localized';
-import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
@@ -141,8 +141,7 @@ mountDemo({
             _frame: FrameInfo,
             viewProjection: mat4,
           ) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             placeCentres();
             renderer.begin(viewProjection);
             poses.forEach((pose, i) => {

@@ -39,7 +39,7 @@ import {
 import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
 import { getUnits } from '../../ui/shell/preferences';
 import { HIGHLIGHT, scaled } from '../../ui/scene/sphere-scene';
-import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, integer, number } from '../../ui/demo/url-state';
 import { mountDemo } from '../../ui/demo/runtime';
@@ -198,8 +198,7 @@ mountDemo({
             paths: {} as Partial<Record<SplineKind, GpuMesh>>,
           }),
           (gl, r, _frame: FrameInfo, viewProjection: mat4) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             measure();
             if (pathsStale || !r.paths.squad) uploadPaths(gl, r.paths);
             const { renderer, plane } = r;

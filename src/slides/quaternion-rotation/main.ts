@@ -30,7 +30,7 @@ import {
   Marker,
   scaled,
 } from '../../ui/scene/sphere-scene';
-import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t } from '../../ui/shell/strings';
 import { angle, boolean, choice, defineState, number } from '../../ui/demo/url-state';
 import { angleSliderFor, type AngleSlider } from '../../ui/widgets/angle-slider';
@@ -128,8 +128,7 @@ mountDemo({
             _frame: FrameInfo,
             viewProjection: mat4,
           ) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             renderer.begin(viewProjection);
             renderer.draw(airplane, pose, [0, 0, 0], 0.62);
             axes.forEach((axis, i) => {

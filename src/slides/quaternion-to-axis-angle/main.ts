@@ -24,7 +24,7 @@ import {
 } from '../../ui/format/format';
 import { heading, legend, paragraph } from '../../ui/shell/localized';
 import { getUnits } from '../../ui/shell/preferences';
-import { axisLabels, createStage } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { choice, defineState, direction, number } from '../../ui/demo/url-state';
 import { mountDemo } from '../../ui/demo/runtime';
@@ -96,8 +96,7 @@ mountDemo({
             };
           },
           (gl, gpu, _frame: FrameInfo, viewProjection: mat4) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             const { renderer } = gpu;
             renderer.begin(viewProjection);
             renderer.draw(gpu.airplane, q, [0, 0, 0], 0.8);

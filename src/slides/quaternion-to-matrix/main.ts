@@ -18,7 +18,7 @@ import { randomUnitQuat, seededRandom } from '../../math/random';
 import { h } from '../../ui/shell/dom';
 import { formatNumber, formatSmall } from '../../ui/format/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
-import { axisLabels, createStage } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { boolean, defineState, number } from '../../ui/demo/url-state';
 import { mountDemo, type RenderInfo } from '../../ui/demo/runtime';
@@ -128,8 +128,7 @@ mountDemo({
             worldAxes: createGpuMesh(gl, createAxisLines(2.2)),
           }),
           (gl, gpu, _frame: FrameInfo, viewProjection: mat4) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             for (let c = 0; c < 3; c++)
               for (let r = 0; r < 3; r++) model[4 * c + r] = formula[3 * c + r] as number;
             gpu.matrixRoute.begin(viewProjection);

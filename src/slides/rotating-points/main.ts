@@ -31,7 +31,7 @@ import {
   formatTuple,
 } from '../../ui/format/format';
 import { heading, legend, paragraph } from '../../ui/shell/localized';
-import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, boolean, defineState, direction, number, vector3 } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
@@ -120,8 +120,7 @@ mountDemo({
           }),
           (gl, r, _frame: FrameInfo, viewProjection: mat4) => {
             const { renderer } = r;
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             if (linesStale) {
               linesStale = false;
               r.lines.dispose();

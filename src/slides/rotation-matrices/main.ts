@@ -20,7 +20,7 @@ import { mountDemo } from '../../ui/demo/runtime';
 import { h } from '../../ui/shell/dom';
 import { formatNumber } from '../../ui/format/format';
 import { actionButton, heading } from '../../ui/shell/localized';
-import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t } from '../../ui/shell/strings';
 import { defineState, vector3 } from '../../ui/demo/url-state';
 import { NumberFields } from '../../ui/widgets/number-fields';
@@ -80,8 +80,7 @@ mountDemo({
             _frame: FrameInfo,
             viewProjection: mat4,
           ) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             // The cube through the matrix itself (any matrix: the matrix route).
             for (let c = 0; c < 3; c++)
               for (let r = 0; r < 3; r++) model[4 * c + r] = m[3 * c + r] as number;

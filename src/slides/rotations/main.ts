@@ -14,7 +14,7 @@ import { withResources } from '../../gl/resources';
 import { h } from '../../ui/shell/dom';
 import { formatNumber } from '../../ui/format/format';
 import { heading, legend } from '../../ui/shell/localized';
-import { axisLabels, createStage } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t } from '../../ui/shell/strings';
 import { angle, boolean, defineState } from '../../ui/demo/url-state';
 import { mountDemo, type Animation } from '../../ui/demo/runtime';
@@ -55,8 +55,7 @@ mountDemo({
             ) as Record<keyof typeof meshes, GpuMesh>,
           }),
           (gl, { renderer, gpu }, _frame: FrameInfo, viewProjection: mat4) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             const pose = armPose([values.j1, values.j2, values.j3]);
             const [q1, q2, q3] = pose.frames;
             const [shoulder, elbow, tip] = pose.joints;

@@ -37,7 +37,7 @@ import {
   Marker,
   scaled,
 } from '../../ui/scene/sphere-scene';
-import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t } from '../../ui/shell/strings';
 import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { Choice } from '../../ui/widgets/controls';
@@ -159,8 +159,7 @@ mountDemo({
           },
           (gl, r, _frame: FrameInfo, viewProjection: mat4) => {
             const { renderer, glass } = r;
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             rebuild(gl);
             renderer.begin(viewProjection);
             const model = values.model === 'cube' ? r.cube : r.airplane;

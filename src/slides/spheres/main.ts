@@ -42,7 +42,7 @@ import {
   Marker,
   scaled,
 } from '../../ui/scene/sphere-scene';
-import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, boolean, choice, defineState, quaternion } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
@@ -277,8 +277,7 @@ mountDemo({
           },
           (gl, r, _frame: FrameInfo, viewProjection: mat4) => {
             const { renderer, glass } = r;
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             updateShown();
             if (trailChanged) {
               trailChanged = false;

@@ -54,7 +54,7 @@ import {
   RingDrag,
   type View,
 } from '../pointer/ring-drag';
-import { createStage, type Stage, type StageLabel } from './stage';
+import { clearStage, createStage, type Stage, type StageLabel } from './stage';
 import { t, type Bilingual } from '../shell/strings';
 
 export type Angles = readonly [number, number, number];
@@ -447,8 +447,7 @@ export class GimbalRig {
 
   private draw(gl: WebGL2RenderingContext, viewProjection: mat4): void {
     this.viewProjection.set(viewProjection as ArrayLike<number>);
-    gl.clearColor(0.97, 0.965, 0.95, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    clearStage(gl);
     const renderer = this.renderer;
     const gpu = this.gpu;
     if (!renderer || !gpu) return;

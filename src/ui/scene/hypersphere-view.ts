@@ -42,7 +42,7 @@ import { formatNumber, formatScientific, formatTuple } from '../format/format';
 import { onPreferencesChange } from '../shell/preferences';
 import { AXIS_ARROW, drawTranslucent, GlassSphere, Marker } from './sphere-scene';
 import { spreadLabels } from './label-sides';
-import { createStage, type Stage, type StageLabel } from './stage';
+import { clearStage, createStage, type Stage, type StageLabel } from './stage';
 import { t, type Bilingual } from '../shell/strings';
 import { Toggle } from '../widgets/controls';
 
@@ -287,8 +287,7 @@ export class HypersphereView {
     ];
     // One clear of the whole buffer for both parts: on SwiftShader a clear limited by the scissor
     // costs 0.5–0.8 ms at 800×600 (a drawn clear), a whole one next to nothing (bench/README).
-    gl.clearColor(0.97, 0.965, 0.95, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    clearStage(gl);
     gl.enable(gl.SCISSOR_TEST);
 
     // ——— The S³ picture, on the left part (drawn with the whole viewport, squeezed) ———

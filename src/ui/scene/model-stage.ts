@@ -12,7 +12,7 @@ import { MeshRenderer } from '../../gl/renderer';
 import { greatCircleRotation } from '../../math/sphere';
 import { normalizeQuat } from '../../math/quat';
 import { AXIS_ARROW } from './sphere-scene';
-import { createStage, type OrbitCamera, type Stage, type StageLabel } from './stage';
+import { clearStage, createStage, type OrbitCamera, type Stage, type StageLabel } from './stage';
 import type { Bilingual } from '../shell/strings';
 
 export interface StageModel {
@@ -79,8 +79,7 @@ export function createModelStage(
         );
       },
       draw(gl, _frame, viewProjection) {
-        gl.clearColor(0.97, 0.965, 0.95, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        clearStage(gl);
         if (!renderer || !airplane || !cube || !worldAxes || !arrow) return;
         placeCentres();
         renderer.begin(viewProjection);

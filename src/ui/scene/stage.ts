@@ -10,6 +10,15 @@ import { h } from '../shell/dom';
 import { getLanguage, onPreferencesChange } from '../shell/preferences';
 import { t, type Bilingual } from '../shell/strings';
 
+/** The stage's background, the warm paper of the page (RGB, 0–1). */
+export const STAGE_PAPER: readonly [number, number, number] = [0.97, 0.965, 0.95];
+
+/** Starts a frame: the stage's background, and an empty depth buffer. */
+export function clearStage(gl: WebGL2RenderingContext): void {
+  gl.clearColor(STAGE_PAPER[0], STAGE_PAPER[1], STAGE_PAPER[2], 1);
+  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+}
+
 export interface StageScene {
   setup(gl: WebGL2RenderingContext): void;
   draw(gl: WebGL2RenderingContext, frame: FrameInfo, viewProjection: mat4): void;

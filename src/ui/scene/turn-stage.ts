@@ -23,7 +23,7 @@ import type { Bilingual } from '../shell/bilingual';
 import { h } from '../shell/dom';
 import { onPreferencesChange } from '../shell/preferences';
 import { t } from '../shell/strings';
-import { createStage, type OrbitCamera, type Stage, type StageLabel } from './stage';
+import { clearStage, createStage, type OrbitCamera, type Stage, type StageLabel } from './stage';
 
 export type ModelKind = 'cube' | 'airplane';
 
@@ -158,8 +158,7 @@ export function createTurnStage(host: HTMLElement, options: TurnStageOptions): T
         };
       },
       draw(gl, _frame, viewProjection) {
-        gl.clearColor(0.97, 0.965, 0.95, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        clearStage(gl);
         if (!renderer || !gpu) return;
         renderer.begin(viewProjection);
         for (const slot of slots) {

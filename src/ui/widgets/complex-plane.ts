@@ -31,6 +31,7 @@ import { h, uid } from '../shell/dom';
 import { formatNumber } from '../format/format';
 import { getLanguage, onPreferencesChange } from '../shell/preferences';
 import { t, type Bilingual } from '../shell/strings';
+import { STAGE_PAPER } from '../scene/stage';
 
 export type { Complex };
 
@@ -57,7 +58,6 @@ export function rgba(hex: string, alpha = 1): Rgba {
   return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255, alpha];
 }
 
-const PAPER: readonly [number, number, number] = [0.97, 0.965, 0.95];
 const GRID_MINOR = rgba('#000000', 0.05);
 const GRID_MAJOR = rgba('#000000', 0.11);
 const AXIS = rgba('#3d434b', 0.9);
@@ -279,7 +279,7 @@ export class ComplexPlane {
       );
     const view = this.view;
     const ratio = deviceWidth / Math.max(1, view.width);
-    renderer.begin(PAPER);
+    renderer.begin(STAGE_PAPER);
     this.painter.begin(view.pixelsPerUnit, ratio);
     this.drawGrid(view);
     renderer.drawPainter(this.painter, view);
