@@ -184,6 +184,7 @@ const ON_RUNTIME = new Set([
   'commutativity',
   'complex-numbers',
   'complex-product',
+  'complex-rotation',
   'equivalences',
   'euler-formula',
   'euler-matrices',

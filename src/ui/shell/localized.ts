@@ -35,8 +35,12 @@ export const heading = (text: Bilingual) => localized('h2', text, 'readout-headi
 export const paragraph = (text: Bilingual, className?: string) => localized('p', text, className);
 
 /** A button with a translated label that runs `action` when pressed. */
-export function actionButton(label: Bilingual, action: () => void): HTMLButtonElement {
-  const button = h('button', { type: 'button' });
+export function actionButton(
+  label: Bilingual,
+  action: () => void,
+  className?: string,
+): HTMLButtonElement {
+  const button = h('button', { type: 'button', className });
   button.addEventListener('click', action);
   follow(button, label);
   return button;

@@ -101,10 +101,11 @@ export interface PlaneDrawing {
   readonly view: PlaneView;
 }
 
+/** A scene's meshes (e.g. from `withResources`, gl/resources.ts). */
 export interface PlaneMeshes {
   setup(gl: WebGL2RenderingContext): void;
   /** Draws meshes with `renderer.drawRotated`, over the grid and under the strokes. */
-  draw(renderer: PlaneRenderer, view: PlaneView): void;
+  draw(gl: WebGL2RenderingContext, renderer: PlaneRenderer, view: PlaneView): void;
   teardown(gl: WebGL2RenderingContext): void;
 }
 
@@ -220,7 +221,7 @@ export class ComplexPlane {
         this.renderer?.dispose();
         this.renderer = undefined;
       },
-      draw: (_context, frame) => this.draw(frame.width),
+      draw: (context, frame) => this.draw(context, frame.width),
     });
 
     const down = (event: PointerEvent) => this.onDown(event);
@@ -266,7 +267,7 @@ export class ComplexPlane {
     this.element.remove();
   }
 
-  private draw(deviceWidth: number): void {
+  private draw(gl: WebGL2RenderingContext, deviceWidth: number): void {
     const renderer = this.renderer;
     if (!renderer) return;
     if (this.options.fit && !this.drag)
@@ -283,7 +284,7 @@ export class ComplexPlane {
     this.painter.begin(view.pixelsPerUnit, ratio);
     this.drawGrid(view);
     renderer.drawPainter(this.painter, view);
-    this.options.meshes?.draw(renderer, view);
+    this.options.meshes?.draw(gl, renderer, view);
     this.painter.begin(view.pixelsPerUnit, ratio);
     this.options.draw({ painter: this.painter, view });
     for (const handle of this.options.handles) {

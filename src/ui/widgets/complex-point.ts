@@ -10,7 +10,7 @@ import { onPreferencesChange } from '../shell/preferences';
 import type { DemoScope } from '../demo/runtime';
 import type { ComplexTuple, Schema, Values } from '../demo/url-state';
 import { ComplexFields } from './complex-fields';
-import { TONES, type ComplexPlane, type PlaneHandle } from './complex-plane';
+import { TONES, type PlaneHandle } from './complex-plane';
 import { withSuperscripts } from './complex-readouts';
 
 /** What a drag or a key gives is rounded to this (tidy numbers to read). */
@@ -161,28 +161,5 @@ export function pointsZW<S extends Schema>(
       ...(wPolarNames ? { polarNames: wPolarNames } : {}),
       maxPart,
     }),
-  };
-}
-/**
- * A demo's refresh cycle: `changed()` after the reader changed something saves the URL and redraws
- * the readouts (rewriting the fields) and the plane; a change of language or units redraws too.
- */
-export function refreshCycle(
-  save: () => void,
-  render: (force: boolean) => void,
-  plane: ComplexPlane,
-): { changed(): void; dispose(): void } {
-  const unsubscribe = onPreferencesChange(() => {
-    render(false);
-    plane.requestRender();
-  });
-  render(true);
-  return {
-    changed() {
-      save();
-      render(true);
-      plane.requestRender();
-    },
-    dispose: unsubscribe,
   };
 }
