@@ -13,6 +13,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { watchConsole } from './console';
+import { afterRender } from './frames';
 import { distinctColours } from './pixels';
 
 // A slide's first frame compiles shaders on a software renderer: slow on a busy machine.
@@ -82,6 +83,7 @@ test.describe('euler-interpolation', () => {
   test('angles that pass ±180° go the short way, unless asked not to', async ({ page }) => {
     await open(page, 'euler-interpolation');
     await page.getByRole('button', { name: 'Cruzando ±180°' }).click();
+    await afterRender(page);
     const short = await data(page, 'ZYX', 'turned');
     await page.getByLabel('Ângulos que passam de ±180°').selectOption('raw');
     await expect.poll(() => data(page, 'ZYX', 'turned')).toBeGreaterThan(3 * short);
@@ -104,6 +106,7 @@ test.describe('euler-interpolation', () => {
     // At t = 0 every path is at A.
     await t.fill('0');
     await t.press('Enter');
+    await afterRender(page);
     const start = await nose(page, 'slerp');
     for (const p of ['XYZ', 'YXZ', 'ZYX'])
       (await nose(page, p)).forEach((c, i) => expect(c).toBeCloseTo(start[i]!, 5));

@@ -187,6 +187,7 @@ const ON_RUNTIME = new Set([
   'complex-rotation',
   'equivalences',
   'euler-formula',
+  'euler-interpolation',
   'euler-matrices',
   'euler-sequences',
   'gimbal-lock',

@@ -145,6 +145,26 @@ export class Choice<T extends string> {
   }
 }
 
+/** The demo's keys that hold one of a few words (`choice` fields). */
+type ChoiceKey<S extends Schema> = {
+  [K in keyof S]: Values<S>[K] extends string ? K : never;
+}[keyof S] &
+  string;
+
+/** A Choice for one of a demo's choice keys, bound to it. */
+export function choiceFor<S extends Schema, K extends ChoiceKey<S>>(
+  demo: DemoScope<S>,
+  key: K,
+  label: Bilingual,
+  options: readonly { value: Values<S>[K] & string; label: Bilingual | string }[],
+): Choice<Values<S>[K] & string> {
+  type T = Values<S>[K] & string;
+  return demo.control(
+    key,
+    (value, input) => new Choice<T>(label, options, value as T, input as (value: T) => void),
+  );
+}
+
 /**
  * The 24 Euler conventions as a select, each named with its reading: "XYZ (intrínseca)",
  * "xyz (extrínseca)".

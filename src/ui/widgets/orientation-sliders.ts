@@ -9,7 +9,8 @@ import { quatFromEuler } from '../../math/euler';
 import { h } from '../shell/dom';
 import { legend } from '../shell/localized';
 import type { Bilingual } from '../shell/strings';
-import { angle } from '../demo/url-state';
+import type { DemoScope } from '../demo/runtime';
+import { angle, type Schema, type Values } from '../demo/url-state';
 import { AngleSlider } from './angle-slider';
 
 /** Yaw, pitch, roll in radians. */
@@ -147,4 +148,36 @@ export class OrientationPair {
     this.a.dispose();
     this.b.dispose();
   }
+}
+
+const PAIR_KEYS = ['ayaw', 'apitch', 'aroll', 'byaw', 'bpitch', 'broll'] as const;
+
+/**
+ * An OrientationPair for a demo whose state holds the pair's six keys (orientationPairFields): the
+ * sliders set them, and follow them when they are set from elsewhere (setState, a link).
+ */
+export function orientationPairFor<S extends Schema>(
+  demo: DemoScope<S>,
+  titles: { readonly a: Bilingual; readonly b: Bilingual },
+): OrientationPair {
+  const values = demo.values as unknown as PairValues;
+  // The pair writes the six angles here as its sliders move; they are set from here.
+  const keys = {} as PairValues;
+  const copy = () => PAIR_KEYS.forEach((key) => (keys[key] = values[key]));
+  copy();
+  const pair = demo.own(
+    new OrientationPair(titles, keys, () =>
+      demo.set({ ...keys } as Partial<Values<S>>, { from: follower }),
+    ),
+  );
+  const follower = {
+    set() {
+      copy();
+      pair.a.set([values.ayaw, values.apitch, values.aroll]);
+      pair.b.set([values.byaw, values.bpitch, values.broll]);
+    },
+    dispose() {},
+  };
+  for (const key of PAIR_KEYS) demo.bind(key as keyof S & string, follower);
+  return pair;
 }
