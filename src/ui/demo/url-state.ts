@@ -628,39 +628,11 @@ function anyQuaternion(options: {
   min?: number;
   max?: number;
 }): Field<QuatTuple> {
-  const min = options.min ?? -1e6;
-  const max = options.max ?? 1e6;
-  checkBounds(min, max, 'quaternion');
-  const valid = (q: unknown): q is QuatTuple =>
-    isFiniteTuple(q, 4) && q.every((c) => c >= min && c <= max);
-  checkDefault(valid(options.default), 'quaternion', options.default);
-  const [x, y, z, w] = options.default;
-  const fallback: QuatTuple = [x + 0, y + 0, z + 0, w + 0];
-  const format = (q: QuatTuple) => q.map(formatExact).join(',');
-  const range = rangeText(min, max);
-  const expected: Bilingual = {
+  const { min = -1e6, max = 1e6 } = options;
+  return tupleField('quaternion', 4, { ...options, min, max }, (range) => ({
     pt: `quatro números x,y,z,w separados por vírgulas${range ? `, cada um ${range.pt}` : ''}`,
     en: `four comma-separated numbers x,y,z,w${range ? `, each ${range.en}` : ''}`,
-  };
-  return {
-    type: 'quaternion',
-    default: fallback,
-    decode(raw, key) {
-      const q = readComponents(raw, 4);
-      if (!q) return invalid(raw, key, expected, format(fallback));
-      const value = q.map((c) => clamp(c, min, max)) as unknown as QuatTuple;
-      if (!range || value.every((c, i) => c === q[i])) return { ok: true, value };
-      return {
-        ok: true,
-        value,
-        kind: 'clamped',
-        message: clampedMessage(raw, key, range, { pt: format(value), en: format(value) }),
-      };
-    },
-    encode(value) {
-      return format(valid(value) ? value : fallback);
-    },
-  };
+  }));
 }
 
 /**
@@ -668,7 +640,7 @@ function anyQuaternion(options: {
  * (default unbounded). With `step`, written with as many decimals as the step has, else exactly.
  */
 function tupleField<T extends readonly number[]>(
-  type: 'vector3' | 'complex',
+  type: 'vector3' | 'complex' | 'quaternion',
   count: number,
   options: { default: T; min?: number; max?: number; step?: number },
   describe: (range: Bilingual | undefined) => Bilingual,
