@@ -188,6 +188,7 @@ const ON_RUNTIME = new Set([
   'euler-formula',
   'euler-matrices',
   'euler-sequences',
+  'exercise',
   'gimbal-lock',
   'hyperspheres',
   'lerp-slerp',
@@ -213,11 +214,16 @@ test.describe('mounted and disposed 20 times, a demo leaves nothing behind', () 
       const problems = watchConsole(page);
       await page.addInitScript(countLeaks);
       await openDemo(page, `./slides/${slide.slug}/`);
-      const settle = () =>
-        page.evaluate(
+      const settle = async () => {
+        await page.evaluate(
           () =>
             new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
         );
+        // The exercise grades its starter on its own after mounting: the grader's GL objects
+        // live until the verdict shows.
+        if (slide.slug === 'exercise')
+          await expect(page.locator('.exercise-grade .exercise-verdict')).toBeVisible();
+      };
       // The first remount counts what one mounted demo holds; twenty more must hold the same.
       await page.evaluate(() => (window as TestWindow).demoTest?.remount());
       await settle();

@@ -9,24 +9,25 @@
 import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import { mat4 } from 'gl-matrix';
-import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { createGpuMesh } from '../../gl/buffers';
+import type { FrameInfo } from '../../gl/frame';
 import { createAirplane, createAxisLines, createCube } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
+import { withResources } from '../../gl/resources';
 import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
-import { bindUrlState } from '../../ui/demo/demo-state';
 import { h } from '../../ui/shell/dom';
-import { formatNumber, formatSmall } from '../../ui/format/format';
+import { formatNumber } from '../../ui/format/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
-import { getLanguage, onPreferencesChange } from '../../ui/shell/preferences';
+import { getLanguage, type Language } from '../../ui/shell/preferences';
 import { formatVector } from '../../ui/format/quaternion-text';
-import { mountSlide, type DemoContext } from '../../ui/shell/shell';
-import { directionAt, SpherePointSliders } from '../../ui/pointer/sphere-picker';
+import { directionAt, spherePointFor } from '../../ui/pointer/sphere-picker';
 import { axisLabels, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number, type Field } from '../../ui/demo/url-state';
-import { AngleSlider } from '../../ui/widgets/angle-slider';
+import { mountDemo, type DemoScope, type DemoView } from '../../ui/demo/runtime';
+import { angleSliderFor } from '../../ui/widgets/angle-slider';
 import { Choice } from '../../ui/widgets/controls';
-import { NumberSlider } from '../../ui/widgets/number-slider';
+import { numberSliderFor } from '../../ui/widgets/number-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 import type { GradeCase, Grade } from './diagnosis';
 import type { GlslEditor } from './editor';
@@ -107,11 +108,8 @@ function isStarter(source: string): boolean {
   return source === starterSource('pt') || source === starterSource('en');
 }
 
-function createExerciseDemo(context: DemoContext) {
-  const url = bindUrlState(STATE, context);
-  const values = url.values;
-  const cleanups: (() => void)[] = [];
-  const listen = (fn: () => void) => cleanups.push(onPreferencesChange(fn));
+function setupExercise(demo: DemoScope<typeof STATE.schema>): DemoView {
+  const { context, values } = demo;
   context.stage.closest('.demo')?.classList.add('exercise-demo');
 
   // ——— The quaternion sent as u_rotation ———
@@ -122,7 +120,6 @@ function createExerciseDemo(context: DemoContext) {
     for (let i = 0; i < 4; i++) rotation[i] = values.len * (unitRotation[i] as number);
     normalizeQuat(unitRotation, rotation);
   };
-  computeRotation();
 
   // ——— The two views: the reference (the site's shader) and the student's ———
   const referenceHost = h('div', { className: 'exercise-view' });
@@ -132,47 +129,41 @@ function createExerciseDemo(context: DemoContext) {
   const studentState = h('p', { className: 'exercise-view-state', role: 'status' });
   context.stage.append(h('div', { className: 'exercise-views' }, referenceHost, studentHost));
 
-  let renderer: MeshRenderer | undefined;
-  let meshes: Record<'airplane' | 'cube' | 'axes', GpuMesh> | undefined;
   const geometry = { airplane: createAirplane(), cube: createCube(1), axes: createAxisLines(1.6) };
   referenceHost.append(referenceCaption);
-  const stage = createStage(
-    referenceHost,
-    {
-      pt: 'A referência: o modelo girado pelo shader do site, com os eixos do mundo.',
-      en: 'The reference: the model turned by the site’s shader, with the world axes.',
-    },
-    {
-      setup(gl) {
-        renderer = new MeshRenderer(gl);
-        meshes = {
-          airplane: createGpuMesh(gl, geometry.airplane),
-          cube: createGpuMesh(gl, geometry.cube),
-          axes: createGpuMesh(gl, geometry.axes),
-        };
+  const stage = demo.view(
+    createStage(
+      referenceHost,
+      {
+        pt: 'A referência: o modelo girado pelo shader do site, com os eixos do mundo.',
+        en: 'The reference: the model turned by the site’s shader, with the world axes.',
       },
-      draw(gl, _frame, viewProjection) {
-        gl.clearColor(0.97, 0.965, 0.95, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-        if (!renderer || !meshes) return;
-        renderer.begin(viewProjection, { ambient: 0.6 });
-        renderer.draw(meshes.axes);
-        renderer.begin(viewProjection);
-        renderer.draw(meshes[values.model], unitRotation, [0, 0, 0], SCALE[values.model]);
-        // The student's view follows the camera; a frame of the reference alone (a resize, a
-        // label) leaves it as it is.
-        if (!mat4.exactEquals(studentViewProjection, viewProjection)) {
-          mat4.copy(studentViewProjection, viewProjection);
-          student?.requestRender();
-        }
-      },
-      teardown() {
-        renderer?.dispose();
-        if (meshes) for (const mesh of Object.values(meshes)) mesh.dispose();
-        meshes = undefined;
-      },
-    },
-    { ...CAMERA, target: [...CAMERA.target] },
+      withResources(
+        (gl) => ({
+          renderer: new MeshRenderer(gl),
+          meshes: {
+            airplane: createGpuMesh(gl, geometry.airplane),
+            cube: createGpuMesh(gl, geometry.cube),
+            axes: createGpuMesh(gl, geometry.axes),
+          },
+        }),
+        (gl, { renderer, meshes }, _frame: FrameInfo, viewProjection: mat4) => {
+          gl.clearColor(0.97, 0.965, 0.95, 1);
+          gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+          renderer.begin(viewProjection, { ambient: 0.6 });
+          renderer.draw(meshes.axes);
+          renderer.begin(viewProjection);
+          renderer.draw(meshes[values.model], unitRotation, [0, 0, 0], SCALE[values.model]);
+          // The student's view follows the camera; a frame of the reference alone (a resize, a
+          // label) leaves it as it is.
+          if (!mat4.exactEquals(studentViewProjection, viewProjection)) {
+            mat4.copy(studentViewProjection, viewProjection);
+            student?.requestRender();
+          }
+        },
+      ),
+      { ...CAMERA, target: [...CAMERA.target] },
+    ),
   );
   stage?.setLabels(axisLabels(1.6));
 
@@ -240,64 +231,33 @@ function createExerciseDemo(context: DemoContext) {
     studentCaption.textContent = t({ pt: 'O seu shader', en: 'Your shader' });
     labelStudentCanvas();
   };
-  renderCaptions();
-  listen(renderCaptions);
 
   // ——— Controls: the quaternion (axis, angle, length) and the model ———
-  const changed = () => {
-    computeRotation();
-    url.save();
-    renderReadouts();
-    stage?.requestRender();
-    student?.requestRender();
-    context.announce(quaternionReadout.summary());
-  };
-  const angleSlider = new AngleSlider({
-    label: { pt: 'Ângulo θ', en: 'Angle θ' },
-    minRadians: degToRad(-360),
-    maxRadians: degToRad(360),
-    valueRadians: values.th,
-    onInput: (value) => {
-      values.th = value;
-      changed();
-    },
-  });
-  const axisSliders = new SpherePointSliders(
+  const angleSlider = angleSliderFor(demo, 'th', { label: { pt: 'Ângulo θ', en: 'Angle θ' } });
+  const axisSliders = spherePointFor(
+    demo,
+    ['lon', 'lat'],
     { pt: 'Eixo a', en: 'Axis a' },
-    values.lon,
-    values.lat,
-    (lon, lat) => {
-      values.lon = lon;
-      values.lat = lat;
-      changed();
+    {
+      title: { pt: 'Eixo a da rotação', en: 'Rotation axis a' },
     },
-    { title: { pt: 'Eixo a da rotação', en: 'Rotation axis a' } },
   );
-  const lengthSlider = new NumberSlider({
+  const lengthSlider = numberSliderFor(demo, 'len', {
     label: { pt: 'Comprimento |q|', en: 'Length |q|' },
-    min: 0.5,
-    max: 2,
-    step: 0.05,
     digits: 2,
-    value: values.len,
-    onInput: (value) => {
-      values.len = value;
-      changed();
-    },
   });
-  const models = new Choice(
-    { pt: 'Modelo', en: 'Model' },
-    [
-      { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
-      { value: 'cube', label: { pt: 'Cubo com letras', en: 'Lettered cube' } },
-    ],
-    values.model,
-    (value) => {
-      values.model = value;
-      url.save();
-      stage?.requestRender();
-      student?.requestRender();
-    },
+  const models = demo.control(
+    'model',
+    (value, input) =>
+      new Choice(
+        { pt: 'Modelo', en: 'Model' },
+        [
+          { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
+          { value: 'cube', label: { pt: 'Cubo com letras', en: 'Lettered cube' } },
+        ],
+        value,
+        input,
+      ),
   );
   context.controls.append(
     h(
@@ -312,7 +272,7 @@ function createExerciseDemo(context: DemoContext) {
   );
 
   // ——— Readouts: what the shader receives, and where +X must land ———
-  const quaternionReadout = new QuaternionReadout(4);
+  const quaternionReadout = demo.own(new QuaternionReadout(4));
   const uniformLine = h('p', { className: 'readout-line uniform-line' });
   const lengthLine = h('p', { className: 'readout-line length-line' });
   const markerLine = h('p', { className: 'readout-line marker-line' });
@@ -345,8 +305,6 @@ function createExerciseDemo(context: DemoContext) {
       { p: formatVector(marker, 4) },
     );
   }
-  renderReadouts();
-  listen(renderReadouts);
 
   // ——— The editor, its status, the grader ———
   const editorHost = h('div', { className: 'exercise-editor', 'data-loading': 'true' });
@@ -382,6 +340,7 @@ function createExerciseDemo(context: DemoContext) {
       () => editor?.setText(starterSource(getLanguage())),
     ),
   );
+  const solution = solutionPanel();
   const toolbar = h(
     'div',
     { className: 'button-row exercise-toolbar' },
@@ -399,7 +358,7 @@ function createExerciseDemo(context: DemoContext) {
       editorHost,
       status,
       gradeBox,
-      solutionPanel(),
+      solution.details,
     ),
   );
 
@@ -461,8 +420,7 @@ function createExerciseDemo(context: DemoContext) {
     if (!kit) return;
     const encoded = isStarter(next) ? '' : await kit.encodeSource(next);
     if (turn !== encodeTurn) return;
-    values.src = encoded.length <= MAX_LINK_CHARS ? encoded : '';
-    url.save();
+    demo.set({ src: encoded.length <= MAX_LINK_CHARS ? encoded : '' });
   }
 
   /** Checks, compiles and grades the source now in the editor. */
@@ -609,119 +567,19 @@ function createExerciseDemo(context: DemoContext) {
 
   function renderGrade(): void {
     const title = heading({ pt: 'Avaliação', en: 'Grade' });
-    if (!grade) {
+    if (!grade || !kit) {
       const note = t(gradeNote ?? { pt: 'Ainda não avaliado.', en: 'Not graded yet.' });
       gradeBox.replaceChildren(title, h('p', {}, note));
       // The announcer would otherwise still hold the last verdict, which no longer stands.
       if (gradeNote) context.announce(note);
       return;
     }
-    const g = grade;
-    const language = getLanguage();
-    const n = (x: number) => formatNumber(x, 4, language);
-    const vec = (v: readonly number[]) => `(${v.map(n).join(language === 'pt' ? '; ' : ', ')})`;
-    const verdict = h(
-      'p',
-      { className: `exercise-verdict ${g.pass ? 'good' : 'bad'}` },
-      g.pass
-        ? t(
-            {
-              pt: '✓ Passou: {passed} de {total} casos certos.',
-              en: '✓ Pass: {passed} of {total} cases right.',
-            },
-            { passed: g.passed, total: g.total },
-          )
-        : t(
-            {
-              pt: '✗ Não passou: {passed} de {total} casos certos.',
-              en: '✗ Fail: {passed} of {total} cases right.',
-            },
-            { passed: g.passed, total: g.total },
-          ),
-    );
-    const groups = h(
-      'p',
-      { className: 'exercise-groups' },
-      t(
-        {
-          pt: 'q unitários aleatórios: {r}; q não unitários: {s}; poses conhecidas: {p}. Tolerância 2 × 10⁻⁴ em gl_Position, capturado por transform feedback.',
-          en: 'Random unit q: {r}; non-unit q: {s}; known poses: {p}. Tolerance 2 × 10⁻⁴ on gl_Position, captured by transform feedback.',
-        },
-        {
-          r: `${g.groups.random.passed}/${g.groups.random.total}`,
-          s: `${g.groups.scaled.passed}/${g.groups.scaled.total}`,
-          p: `${g.groups.pose.passed}/${g.groups.pose.total}`,
-        },
-      ),
-    );
-    const children: Node[] = [title, verdict, groups];
-    if (g.mistake)
-      children.push(
-        h(
-          'p',
-          { className: 'exercise-mistake', 'data-mistake': g.mistake },
-          kit ? t(kit.MISTAKE_TEXT[g.mistake]) : '',
-        ),
-      );
-    const w = g.worst;
-    const row = (label: Bilingual, value: string) =>
-      h('tr', {}, h('th', { scope: 'row' }, t(label)), h('td', {}, value));
-    children.push(
-      h(
-        'table',
-        { className: 'exercise-worst' },
-        h('caption', {}, t({ pt: 'O pior caso', en: 'The worst case' })),
-        h(
-          'tbody',
-          {},
-          row(
-            { pt: 'u_rotation (x, y, z; w escalar)', en: 'u_rotation (x, y, z; scalar w)' },
-            vec(w.q),
-          ),
-          row({ pt: 'a_position', en: 'a_position' }, vec(w.v)),
-          row({ pt: 'esperado (xyz, w = 1)', en: 'expected (xyz, w = 1)' }, vec(w.expected)),
-          row({ pt: 'gl_Position obtido', en: 'gl_Position got' }, vec(w.got)),
-          row({ pt: 'erro', en: 'error' }, Number.isFinite(w.error) ? formatSmall(w.error) : '∞'),
-        ),
-      ),
-    );
-    // The known poses of the WebGL tests, one by one.
-    const poses = cases.flatMap((c, i) =>
-      c.kind === 'pose' ? [{ c, got: gradeOutputs[i] ?? [] }] : [],
-    );
-    children.push(
-      h(
-        'p',
-        { className: 'exercise-poses-title' },
-        t({ pt: 'Poses conhecidas:', en: 'Known poses:' }),
-      ),
-      h(
-        'ul',
-        { className: 'exercise-poses' },
-        ...poses.map(({ c, got }) => {
-          const expected = kit?.expectedRotation(c.q, c.v);
-          const right =
-            kit !== null &&
-            expected !== undefined &&
-            kit.positionError(got, expected) <= kit.TOLERANCE;
-          // A wrong pose says what it should have been.
-          const should =
-            right || expected === undefined
-              ? ''
-              : t({ pt: '; esperado {v}', en: '; expected {v}' }, { v: vec(expected) });
-          return h(
-            'li',
-            { className: right ? 'good' : 'bad' },
-            `${right ? '✓' : '✗'} ${c.name ?? ''}, v = ${vec(c.v)} → ${vec(got.slice(0, 3))}${should}`,
-          );
-        }),
-      ),
-    );
-    gradeBox.replaceChildren(...children);
+    const [verdict, ...details] = kit.gradeReport(grade, cases, gradeOutputs);
+    gradeBox.replaceChildren(title, verdict, ...details);
     context.announce(verdict.textContent ?? '');
   }
 
-  function solutionPanel(): HTMLElement {
+  function solutionPanel(): { details: HTMLElement; render: () => void } {
     const details = h('details', { className: 'exercise-solution' });
     const summary = h('summary', {});
     const body = h('div', {});
@@ -792,16 +650,12 @@ function createExerciseDemo(context: DemoContext) {
         use(solution100Source(language)),
       );
     };
-    render();
-    listen(render);
-    return details;
+    return { details, render };
   }
 
   // ——— Start: the link's shader, or the saved one, or the starter ———
   const linked = values.src;
-  const start = async () => {
-    const loaded = await import('./workbench');
-    if (disposed) return;
+  const start = async (loaded: Workbench) => {
     kit = loaded;
     cases = kit.gradeCases();
     student = createStudent(kit);
@@ -821,7 +675,7 @@ function createExerciseDemo(context: DemoContext) {
       } else {
         const notices = STATE.parse(location.search).notices.map((n) => n.message);
         context.showNotices([...notices, BAD_LINK]);
-        values.src = '';
+        demo.set({ src: '' });
         void updateLink(source);
       }
     }
@@ -833,30 +687,38 @@ function createExerciseDemo(context: DemoContext) {
       onChange: setSource,
     });
     editorHost.removeAttribute('data-loading');
-    listen(() =>
-      editor?.setLabel(
-        t({ pt: 'Código do vertex shader (GLSL)', en: 'Vertex shader source (GLSL)' }),
-      ),
-    );
     renderWork();
   };
+  /** Set when the demo is left: a compile or grade still on its way is dropped. */
   let disposed = false;
-  renderWork();
-  void start();
-  listen(renderWork);
+  demo.own(() => {
+    disposed = true;
+    window.clearTimeout(timer);
+    editor?.destroy();
+    student?.dispose();
+  });
+  demo.load(import('./workbench'), (loaded) => void start(loaded));
 
+  /** The language the words below were written in: its change may share a frame with a state's. */
+  let wordsIn: Language | null = null;
   return {
-    dispose() {
-      disposed = true;
-      window.clearTimeout(timer);
-      editor?.destroy();
-      student?.dispose();
-      stage?.dispose();
-      for (const widget of [angleSlider, axisSliders, lengthSlider, models, quaternionReadout])
-        widget.dispose();
-      for (const cleanup of cleanups) cleanup();
+    render({ cause, changed }) {
+      computeRotation();
+      renderReadouts();
+      student?.requestRender();
+      if (cause !== 'state' || getLanguage() !== wordsIn) {
+        // The words that follow the preferences only.
+        wordsIn = getLanguage();
+        renderCaptions();
+        solution.render();
+        editor?.setLabel(
+          t({ pt: 'Código do vertex shader (GLSL)', en: 'Vertex shader source (GLSL)' }),
+        );
+        renderWork();
+      } else if (['th', 'lon', 'lat', 'len'].some((key) => changed.has(key)))
+        context.announce(quaternionReadout.summary());
     },
   };
 }
 
-mountSlide(createExerciseDemo);
+mountDemo({ state: STATE, setup: setupExercise });
