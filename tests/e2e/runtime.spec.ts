@@ -191,6 +191,7 @@ const ON_RUNTIME = new Set([
   'gimbal-lock',
   'hyperspheres',
   'lerp-slerp',
+  'matrix-representation',
   'multi-key-interpolation',
   'quaternion-interpolation',
   'quaternion-product',

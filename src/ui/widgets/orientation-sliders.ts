@@ -9,7 +9,8 @@ import { quatFromEuler } from '../../math/euler';
 import { h } from '../shell/dom';
 import { legend } from '../shell/localized';
 import type { Bilingual } from '../shell/strings';
-import { angle } from '../demo/url-state';
+import type { DemoScope } from '../demo/runtime';
+import { angle, type Field, type Schema, type Values } from '../demo/url-state';
 import { AngleSlider } from './angle-slider';
 
 /** Yaw, pitch, roll in radians. */
@@ -147,4 +148,44 @@ export class OrientationPair {
     this.a.dispose();
     this.b.dispose();
   }
+}
+
+type SideKeys = readonly [keyof PairValues, keyof PairValues, keyof PairValues];
+const SIDE_KEYS: { readonly a: SideKeys; readonly b: SideKeys } = {
+  a: ['ayaw', 'apitch', 'aroll'],
+  b: ['byaw', 'bpitch', 'broll'],
+};
+
+/** The two sides of a pair bound to a demo, and a way to set both at once. */
+export interface BoundPair {
+  readonly a: OrientationSliders;
+  readonly b: OrientationSliders;
+  set(a: YawPitchRoll, b: YawPitchRoll): void;
+}
+
+/** Sliders for a demo's orientations A and B (its `orientationPairFields`), bound to the keys. */
+export function orientationPairFor<S extends Schema & Record<keyof PairValues, Field<number>>>(
+  demo: DemoScope<S>,
+  titles: { readonly a: Bilingual; readonly b: Bilingual },
+): BoundPair {
+  const values = demo.values as unknown as PairValues;
+  const entries = (keys: SideKeys, angles: YawPitchRoll) =>
+    Object.fromEntries(keys.map((key, i) => [key, angles[i]])) as Partial<Values<S>>;
+  const side = (keys: SideKeys, title: Bilingual) => {
+    const read = (): YawPitchRoll => [values[keys[0]], values[keys[1]], values[keys[2]]];
+    const sliders = demo.own(
+      new OrientationSliders(title, read(), (angles) =>
+        demo.set(entries(keys, angles), { from: shown }),
+      ),
+    );
+    // The sliders show the three keys, however they change.
+    const shown = { set: () => sliders.set(read()), dispose: () => {} };
+    for (const key of keys) demo.bind(key, shown);
+    return sliders;
+  };
+  return {
+    a: side(SIDE_KEYS.a, titles.a),
+    b: side(SIDE_KEYS.b, titles.b),
+    set: (a, b) => demo.set({ ...entries(SIDE_KEYS.a, a), ...entries(SIDE_KEYS.b, b) }),
+  };
 }
