@@ -32,7 +32,7 @@ import { h } from '../../ui/shell/dom';
 import { formatAngle, formatNumber, formatTuple } from '../../ui/format/format';
 import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
 import { getLanguage } from '../../ui/shell/preferences';
-import { axisLabels, createStage, type StageLabel } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { choice, defineState, number, subset } from '../../ui/demo/url-state';
 import { mountDemo } from '../../ui/demo/runtime';
@@ -288,8 +288,7 @@ mountDemo({
             dynamic: [] as GpuMesh[],
           }),
           (gl, r, _frame: FrameInfo, viewProjection: mat4) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             const { renderer, plane, sphere, endDot, pointer, dynamic } = r;
             if (meshesStale || dynamic.length === 0) rebuildMeshes(gl, dynamic);
             renderer.begin(viewProjection, { ambient: 0.55 });

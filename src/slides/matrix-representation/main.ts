@@ -22,7 +22,7 @@ import { formatAngle, formatCount, formatNumber, formatScientific } from '../../
 import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
 import { getLanguage } from '../../ui/shell/preferences';
 import { mountDemo } from '../../ui/demo/runtime';
-import { createStage, type StageLabel } from '../../ui/scene/stage';
+import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
@@ -161,8 +161,7 @@ mountDemo({
             ),
           }),
           (gl, { quatRoute, matrixRoute, plane, arrows }, _frame, viewProjection) => {
-            gl.clearColor(0.97, 0.965, 0.95, 1);
-            gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+            clearStage(gl);
             // The lerped matrix as it is (scaled, translated): the matrix route takes any matrix.
             mat4.identity(model);
             for (let c = 0; c < 3; c++)

@@ -2,8 +2,7 @@
  * The interpolation parameter t in [0, 1] with a play button: the slider and typed field of
  * NumberSlider, and ▶ that runs t from 0 to 1, rests a moment at 1 and starts again. It never plays
  * by itself (a reader who asked for less motion gets none unless they press play), and it runs
- * frames only while playing: the demo's (`parameterPlayerFor`), or a requestAnimationFrame loop of
- * its own.
+ * the demo's frames (`parameterPlayerFor`) only while playing.
  */
 import { h } from '../shell/dom';
 import type { Bilingual } from '../shell/strings';
@@ -24,8 +23,8 @@ export interface ParameterPlayerOptions {
    * true for a person's change and when play stops (t is then rounded to the slider's 0.001).
    */
   readonly onInput: (t: number, settled: boolean) => void;
-  /** Runs `step(elapsed)` once a frame until stopped (the demo's `animate`; by default its own). */
-  readonly animate?: (step: (elapsed: number) => void) => Pick<Animation, 'stop'>;
+  /** Runs `step(elapsed)` once a frame until stopped (the demo's `animate`). */
+  readonly animate: (step: (elapsed: number) => void) => Pick<Animation, 'stop'>;
 }
 
 export class ParameterPlayer {
@@ -38,7 +37,6 @@ export class ParameterPlayer {
     const given = options.durationMs ?? 4000;
     const durationOf = typeof given === 'number' ? () => given : given;
     const rest = options.restMs ?? 700;
-    const animate = options.animate ?? frameLoop;
     this.slider = new NumberSlider({
       label: options.label,
       min: 0,
@@ -60,7 +58,7 @@ export class ParameterPlayer {
       if (playing) {
         if (this.slider.value >= 1) this.slider.set(0);
         const startedAt = -this.slider.value * durationOf();
-        this.animation = animate((elapsed) => {
+        this.animation = options.animate((elapsed) => {
           const duration = durationOf();
           const t = Math.min(1, ((elapsed - startedAt) % (duration + rest)) / duration);
           this.slider.set(t);
@@ -118,17 +116,4 @@ export function parameterPlayerFor<S extends Schema>(
       demo.set({ [key]: t } as Partial<Values<S>>, { settled, from: player }),
   });
   return demo.bind(key, player);
-}
-
-/** The player's own frames when no demo runs them: `step(elapsed)` until stopped. */
-function frameLoop(step: (elapsed: number) => void): Pick<Animation, 'stop'> {
-  let start = -1;
-  let frame = 0;
-  const tick = (now: number) => {
-    if (start < 0) start = now;
-    step(now - start);
-    frame = requestAnimationFrame(tick);
-  };
-  frame = requestAnimationFrame(tick);
-  return { stop: () => cancelAnimationFrame(frame) };
 }
