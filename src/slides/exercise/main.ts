@@ -721,4 +721,4 @@ function setupExercise(demo: DemoScope<typeof STATE.schema>): DemoView {
   };
 }
 
-mountDemo({ state: STATE, setup: setupExercise });
+mountDemo(STATE, setupExercise);

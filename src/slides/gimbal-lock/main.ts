@@ -78,164 +78,159 @@ const STATE = defineState({
 /** How far the comparison line turns α, and γ (the other way where α − γ counts). */
 const NUDGE = degToRad(20);
 
-mountDemo({
-  state: STATE,
-  setup(demo) {
-    const { context, values } = demo;
-    const m = new Float64Array(9);
-    const formulaMatrix = new Float64Array(9);
-    const live = demo.own(new MatrixReadout(3));
-    const formula = demo.own(new MatrixReadout(3, { showChecks: false }));
-    const caseLine = h('p', { className: 'readout-line formula-line' });
-    const differenceLine = h('p', { className: 'readout-line lock-check' });
-    const compareLine = h('p', { className: 'readout-line compare-line' });
-    const formulaLabel = h('p', { className: 'matrix-label' });
-    const formulaBox = h('div', { className: 'matrix-box' }, formulaLabel, formula.element);
-    const comparison = { gammaNudge: 0, apart: 0 };
+mountDemo(STATE, (demo) => {
+  const { context, values } = demo;
+  const m = new Float64Array(9);
+  const formulaMatrix = new Float64Array(9);
+  const live = demo.own(new MatrixReadout(3));
+  const formula = demo.own(new MatrixReadout(3, { showChecks: false }));
+  const caseLine = h('p', { className: 'readout-line formula-line' });
+  const differenceLine = h('p', { className: 'readout-line lock-check' });
+  const compareLine = h('p', { className: 'readout-line compare-line' });
+  const formulaLabel = h('p', { className: 'matrix-label' });
+  const formulaBox = h('div', { className: 'matrix-box' }, formulaLabel, formula.element);
+  const comparison = { gammaNudge: 0, apart: 0 };
 
-    /** The preset in force: the one chosen, as long as its sequence is the one mounted. */
-    const preset = (): PresetId | null =>
-      values.preset !== 'none' && PRESETS[values.preset].order === values.seq
-        ? values.preset
-        : null;
+  /** The preset in force: the one chosen, as long as its sequence is the one mounted. */
+  const preset = (): PresetId | null =>
+    values.preset !== 'none' && PRESETS[values.preset].order === values.seq ? values.preset : null;
 
-    const presetButtons = (Object.keys(PRESETS) as PresetId[]).map((id) => {
-      const button = h('button', { type: 'button', className: 'preset' });
-      demo.listen(button, 'click', () =>
-        demo.set({ preset: id, seq: PRESETS[id].order, beta: PRESETS[id].beta }),
-      );
-      return { id, button };
-    });
-
-    const gimbal = new GimbalDemo(demo, {
-      label: {
-        pt: 'Um avião preso a um cardã de três anéis; no travamento, os dois anéis cujos eixos se alinham ficam contornados de amarelo.',
-        en: 'An airplane held by a three-ring gimbal; at the lock, the two rings whose axes line up are outlined in yellow.',
-      },
-      view: { azimuth: degToRad(-72), elevation: degToRad(24) },
-      onSequenceChosen: () => demo.set({ preset: 'none' }),
-    });
-
-    const presetsGroup = h(
-      'div',
-      { className: 'button-row preset-row', role: 'group', 'aria-labelledby': 'presets-label' },
-      ...presetButtons.map((p) => p.button),
+  const presetButtons = (Object.keys(PRESETS) as PresetId[]).map((id) => {
+    const button = h('button', { type: 'button', className: 'preset' });
+    demo.listen(button, 'click', () =>
+      demo.set({ preset: id, seq: PRESETS[id].order, beta: PRESETS[id].beta }),
     );
-    const presetsLabel = paragraph(
-      { pt: 'Os casos do slide:', en: 'The slide’s cases:' },
-      'presets-label',
-    );
-    presetsLabel.id = 'presets-label';
+    return { id, button };
+  });
 
-    context.controls.append(
-      presetsLabel,
-      presetsGroup,
-      gimbal.sequenceControl,
-      gimbal.ringControls,
-      gimbal.buttons,
-    );
-    context.readouts.append(
-      gimbal.lockReadout,
+  const gimbal = new GimbalDemo(demo, {
+    label: {
+      pt: 'Um avião preso a um cardã de três anéis; no travamento, os dois anéis cujos eixos se alinham ficam contornados de amarelo.',
+      en: 'An airplane held by a three-ring gimbal; at the lock, the two rings whose axes line up are outlined in yellow.',
+    },
+    view: { azimuth: degToRad(-72), elevation: degToRad(24) },
+    onSequenceChosen: () => demo.set({ preset: 'none' }),
+  });
+
+  const presetsGroup = h(
+    'div',
+    { className: 'button-row preset-row', role: 'group', 'aria-labelledby': 'presets-label' },
+    ...presetButtons.map((p) => p.button),
+  );
+  const presetsLabel = paragraph(
+    { pt: 'Os casos do slide:', en: 'The slide’s cases:' },
+    'presets-label',
+  );
+  presetsLabel.id = 'presets-label';
+
+  context.controls.append(
+    presetsLabel,
+    presetsGroup,
+    gimbal.sequenceControl,
+    gimbal.ringControls,
+    gimbal.buttons,
+  );
+  context.readouts.append(
+    gimbal.lockReadout,
+    h(
+      'section',
+      { className: 'lock-matrices' },
+      heading({ pt: 'A matriz, ao vivo', en: 'The matrix, live' }),
+      caseLine,
       h(
-        'section',
-        { className: 'lock-matrices' },
-        heading({ pt: 'A matriz, ao vivo', en: 'The matrix, live' }),
-        caseLine,
+        'div',
+        { className: 'matrix-pair' },
         h(
           'div',
-          { className: 'matrix-pair' },
-          h(
-            'div',
-            { className: 'matrix-box' },
-            h('p', { className: 'matrix-label' }, 'R ='),
-            live.element,
-          ),
-          formulaBox,
+          { className: 'matrix-box' },
+          h('p', { className: 'matrix-label' }, 'R ='),
+          live.element,
         ),
-        differenceLine,
-        compareLine,
+        formulaBox,
       ),
-      gimbal.orientationReadout,
-    );
+      differenceLine,
+      compareLine,
+    ),
+    gimbal.orientationReadout,
+  );
 
-    return {
-      render(info) {
-        gimbal.render(info);
-        for (const { id, button } of presetButtons) {
-          button.textContent = t(PRESETS[id].button, { lock: quarterTurn() });
-          button.setAttribute('aria-pressed', String(preset() === id));
-        }
-        mat3FromQuat(m, gimbal.orientation);
-        live.set(m);
-        const angles = gimbal.angles();
-        const { gammaNudge, apart } = compareNudges(comparison, angles, values.seq, NUDGE);
-        compareLine.textContent = t(
-          {
-            pt: 'Girar α em +{nudge} ou γ em {gammaNudge}: as duas orientações ficam a {apart} uma da outra{same}.',
-            en: 'Turning α by +{nudge} or γ by {gammaNudge}: the two orientations end {apart} apart{same}.',
-          },
-          {
-            nudge: formatAngle(NUDGE),
-            gammaNudge: (gammaNudge < 0 ? '−' : '+') + formatAngle(Math.abs(gammaNudge)),
-            apart: formatAngle(apart),
-            same:
-              apart < 1e-6 ? t({ pt: ' (a mesma orientação)', en: ' (the same orientation)' }) : '',
-          },
-        );
-        compareLine.classList.toggle('locked', apart < 1e-6);
-        const id = preset();
-        formulaBox.hidden = id === null;
-        if (id === null) {
-          caseLine.textContent = t({
-            pt: 'Escolha um dos casos do slide para comparar R com a sua forma travada.',
-            en: 'Pick one of the slide’s cases to compare R with its locked form.',
-          });
-          differenceLine.textContent = '';
-          return;
-        }
-        const chosen = PRESETS[id];
-        const s = wrapAngle(angles[0] + angles[2]);
-        chosen.locked(formulaMatrix, s);
-        formula.set(formulaMatrix);
-        caseLine.textContent = t(
-          {
-            pt: 'Caso do slide: R = {formula}, que depende só de α + γ = {s}.',
-            en: 'The slide’s case: R = {formula}, which depends on α + γ = {s} alone.',
-          },
-          { formula: chosen.formula.replace('{lock}', quarterTurn()), s: formatAngle(s) },
-        );
-        formulaLabel.textContent = t(
-          { pt: 'Forma travada, com α + γ = {s}:', en: 'Locked form, with α + γ = {s}:' },
-          { s: formatAngle(s) },
-        );
-        let difference = 0;
-        for (let i = 0; i < 9; i++)
-          difference += ((m[i] as number) - (formulaMatrix[i] as number)) ** 2;
-        difference = Math.sqrt(difference);
-        const equal = difference < 1e-9;
-        differenceLine.textContent = t(
-          equal
+  return {
+    render(info) {
+      gimbal.render(info);
+      for (const { id, button } of presetButtons) {
+        button.textContent = t(PRESETS[id].button, { lock: quarterTurn() });
+        button.setAttribute('aria-pressed', String(preset() === id));
+      }
+      mat3FromQuat(m, gimbal.orientation);
+      live.set(m);
+      const angles = gimbal.angles();
+      const { gammaNudge, apart } = compareNudges(comparison, angles, values.seq, NUDGE);
+      compareLine.textContent = t(
+        {
+          pt: 'Girar α em +{nudge} ou γ em {gammaNudge}: as duas orientações ficam a {apart} uma da outra{same}.',
+          en: 'Turning α by +{nudge} or γ by {gammaNudge}: the two orientations end {apart} apart{same}.',
+        },
+        {
+          nudge: formatAngle(NUDGE),
+          gammaNudge: (gammaNudge < 0 ? '−' : '+') + formatAngle(Math.abs(gammaNudge)),
+          apart: formatAngle(apart),
+          same:
+            apart < 1e-6 ? t({ pt: ' (a mesma orientação)', en: ' (the same orientation)' }) : '',
+        },
+      );
+      compareLine.classList.toggle('locked', apart < 1e-6);
+      const id = preset();
+      formulaBox.hidden = id === null;
+      if (id === null) {
+        caseLine.textContent = t({
+          pt: 'Escolha um dos casos do slide para comparar R com a sua forma travada.',
+          en: 'Pick one of the slide’s cases to compare R with its locked form.',
+        });
+        differenceLine.textContent = '';
+        return;
+      }
+      const chosen = PRESETS[id];
+      const s = wrapAngle(angles[0] + angles[2]);
+      chosen.locked(formulaMatrix, s);
+      formula.set(formulaMatrix);
+      caseLine.textContent = t(
+        {
+          pt: 'Caso do slide: R = {formula}, que depende só de α + γ = {s}.',
+          en: 'The slide’s case: R = {formula}, which depends on α + γ = {s} alone.',
+        },
+        { formula: chosen.formula.replace('{lock}', quarterTurn()), s: formatAngle(s) },
+      );
+      formulaLabel.textContent = t(
+        { pt: 'Forma travada, com α + γ = {s}:', en: 'Locked form, with α + γ = {s}:' },
+        { s: formatAngle(s) },
+      );
+      let difference = 0;
+      for (let i = 0; i < 9; i++)
+        difference += ((m[i] as number) - (formulaMatrix[i] as number)) ** 2;
+      difference = Math.sqrt(difference);
+      const equal = difference < 1e-9;
+      differenceLine.textContent = t(
+        equal
+          ? {
+              pt: '‖R − forma travada‖ = {d}: iguais. Só α + γ importa.',
+              en: '‖R − locked form‖ = {d}: equal. Only α + γ matters.',
+            }
+          : gimbal.rig.isLocked
             ? {
-                pt: '‖R − forma travada‖ = {d}: iguais. Só α + γ importa.',
-                en: '‖R − locked form‖ = {d}: equal. Only α + γ matters.',
+                pt: '‖R − forma travada‖ = {d}: diferentes. Em β = {beta} o cardã também trava, mas noutra forma: ali conta {combination}.',
+                en: '‖R − locked form‖ = {d}: different. At β = {beta} the gimbal locks too, but in another form: there {combination} counts.',
               }
-            : gimbal.rig.isLocked
-              ? {
-                  pt: '‖R − forma travada‖ = {d}: diferentes. Em β = {beta} o cardã também trava, mas noutra forma: ali conta {combination}.',
-                  en: '‖R − locked form‖ = {d}: different. At β = {beta} the gimbal locks too, but in another form: there {combination} counts.',
-                }
-              : {
-                  pt: '‖R − forma travada‖ = {d}: diferentes. Com β = {beta}, fora do travamento, α e γ contam cada um por si.',
-                  en: '‖R − locked form‖ = {d}: different. With β = {beta}, away from the lock, α and γ count each on its own.',
-                },
-          {
-            d: formatNumber(difference, 3),
-            beta: formatAngle(angles[1]),
-            combination: lockSign(angles, values.seq) > 0 ? 'α + γ' : 'α − γ',
-          },
-        );
-        differenceLine.classList.toggle('locked', equal);
-      },
-    };
-  },
+            : {
+                pt: '‖R − forma travada‖ = {d}: diferentes. Com β = {beta}, fora do travamento, α e γ contam cada um por si.',
+                en: '‖R − locked form‖ = {d}: different. With β = {beta}, away from the lock, α and γ count each on its own.',
+              },
+        {
+          d: formatNumber(difference, 3),
+          beta: formatAngle(angles[1]),
+          combination: lockSign(angles, values.seq) > 0 ? 'α + γ' : 'α − γ',
+        },
+      );
+      differenceLine.classList.toggle('locked', equal);
+    },
+  };
 });

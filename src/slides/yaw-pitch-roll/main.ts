@@ -19,40 +19,37 @@ const STATE = defineState(
   gimbalFields({ seq: 'ZYX', alpha: degToRad(30), beta: degToRad(-20), gamma: degToRad(15) }),
 );
 
-mountDemo({
-  state: STATE,
-  setup(demo) {
-    const { context } = demo;
-    const nose = h('p', { className: 'readout-line' });
-    const nosePoint = new Float64Array(3);
-    const gimbal = new GimbalDemo(demo, {
-      label: {
-        pt: 'Um avião preso a três anéis encaixados um no outro (um cardã), cada anel na cor do eixo em torno do qual gira: X vermelho, Y verde, Z azul.',
-        en: 'An airplane held by three rings nested one in another (a gimbal), each ring in the colour of the axis it turns about: X red, Y green, Z blue.',
-      },
-      motionNames: true,
-    });
-    gimbal.orientationReadout.append(nose);
-    context.controls.append(gimbal.sequenceControl, gimbal.ringControls, gimbal.buttons);
-    context.readouts.append(gimbal.orientationReadout, gimbal.lockReadout);
+mountDemo(STATE, (demo) => {
+  const { context } = demo;
+  const nose = h('p', { className: 'readout-line' });
+  const nosePoint = new Float64Array(3);
+  const gimbal = new GimbalDemo(demo, {
+    label: {
+      pt: 'Um avião preso a três anéis encaixados um no outro (um cardã), cada anel na cor do eixo em torno do qual gira: X vermelho, Y verde, Z azul.',
+      en: 'An airplane held by three rings nested one in another (a gimbal), each ring in the colour of the axis it turns about: X red, Y green, Z blue.',
+    },
+    motionNames: true,
+  });
+  gimbal.orientationReadout.append(nose);
+  context.controls.append(gimbal.sequenceControl, gimbal.ringControls, gimbal.buttons);
+  context.readouts.append(gimbal.orientationReadout, gimbal.lockReadout);
 
-    return {
-      render(info) {
-        gimbal.render(info);
-        // Where the nose points: the airplane's +X axis, turned.
-        rotateVec3(nosePoint, gimbal.orientation, [1, 0, 0]);
-        nose.textContent = t(
-          {
-            pt: 'O nariz aponta para ({x}; {y}; {z})',
-            en: 'The nose points along ({x}, {y}, {z})',
-          },
-          {
-            x: formatNumber(nosePoint[0] as number, 3),
-            y: formatNumber(nosePoint[1] as number, 3),
-            z: formatNumber(nosePoint[2] as number, 3),
-          },
-        );
-      },
-    };
-  },
+  return {
+    render(info) {
+      gimbal.render(info);
+      // Where the nose points: the airplane's +X axis, turned.
+      rotateVec3(nosePoint, gimbal.orientation, [1, 0, 0]);
+      nose.textContent = t(
+        {
+          pt: 'O nariz aponta para ({x}; {y}; {z})',
+          en: 'The nose points along ({x}, {y}, {z})',
+        },
+        {
+          x: formatNumber(nosePoint[0] as number, 3),
+          y: formatNumber(nosePoint[1] as number, 3),
+          z: formatNumber(nosePoint[2] as number, 3),
+        },
+      );
+    },
+  };
 });

@@ -149,8 +149,15 @@ declare global {
   }
 }
 
-/** Mounts the page's demo in the slide shell. */
-export function mountDemo<S extends Schema>(spec: DemoSpec<S>): void {
+/**
+ * Mounts the page's demo in the slide shell: its state (read from the address) and the setup that
+ * builds it once and returns its render.
+ */
+export function mountDemo<S extends Schema>(
+  state: UrlState<S>,
+  setup: (demo: DemoScope<S>) => DemoView,
+): void {
+  const spec: DemoSpec<S> = { state, setup };
   const { context, demo } = mountSlide((context) => runDemo(spec, context));
   if (import.meta.env.MODE !== 'test') return;
   const hooks: DemoTestHooks = {
