@@ -201,7 +201,11 @@ export function runDemo<S extends Schema>(spec: DemoSpec<S>, context: DemoContex
   const schedule = (next: RenderInfo['cause']) => {
     // A change of state outranks a change of preferences (both re-render everything).
     if (cause !== 'state') cause = next;
-    if (!frame && !disposed) frame = requestAnimationFrame(flush);
+    if (frame || disposed) return;
+    frame = requestAnimationFrame(flush);
+    // Asked for now, the views draw in the same frame, after the render (a request made during
+    // the render would wait for the next frame).
+    for (const v of views) v.requestRender();
   };
   const release = (thing: Owned) => (typeof thing === 'function' ? thing() : thing.dispose());
 
