@@ -4,25 +4,19 @@
  * the screen, so a refused file is also said over the figure (refusal-over-figure.ts, loaded
  * beside the page: it is needed at the first dropped file, not for the first frame).
  */
-import { createArcballDemo } from '../slides/arcball/demo';
-import { mountSlide } from '../ui/shell/shell';
+import { arcballDemo } from '../slides/arcball/demo';
+import { mountDemo } from '../ui/demo/runtime';
 
-mountSlide((context) => {
-  const demo = createArcballDemo(context, { page: 'playground' });
-  let disposed = false;
-  let refusals: { dispose(): void } | null = null;
-  void import('./refusal-over-figure').then(
-    ({ showRefusalsOverFigure }) => {
-      if (!disposed) refusals = showRefusalsOverFigure(context.stage);
-    },
+const arcball = arcballDemo({ page: 'playground' });
+
+mountDemo({
+  state: arcball.state,
+  setup(demo) {
+    const view = arcball.setup(demo);
     // Not loaded (offline before any visit): the status line under the figure still says it.
-    () => {},
-  );
-  return {
-    dispose() {
-      disposed = true;
-      refusals?.dispose();
-      demo.dispose();
-    },
-  };
+    demo.load(import('./refusal-over-figure'), ({ showRefusalsOverFigure }) =>
+      showRefusalsOverFigure(demo.context.stage),
+    );
+    return view;
+  },
 });

@@ -7,6 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { slides } from '../../src/slides/manifest';
 import { reportCspViolations, watchConsole } from './console';
+import { afterRender } from './frames';
 import { malformedQueries, type SchemaKeys } from './malformed-queries';
 import { distinctColours } from './pixels';
 
@@ -239,6 +240,8 @@ test('arcball: 200 real pointer drags keep the quaternion unit, with no NaN', as
     await page.mouse.move(to.x, to.y, { steps: 2 });
     await page.mouse.up();
   }
+  // The readouts follow the last drag at the demo's next frame.
+  await afterRender(page);
   const exact = (await canvas.getAttribute('data-quaternion'))!.split(',').map(Number);
   expect(exact).toHaveLength(4);
   expect(exact.every(Number.isFinite)).toBe(true);

@@ -97,6 +97,51 @@ test.describe('the example slide', () => {
   });
 });
 
+test('a stage given to demo.view draws in the frame its demo renders, not the one after', async ({
+  page,
+}) => {
+  // Each animation frame's time, and the frame of the first draw after drawnAt is set to −1.
+  await page.addInitScript(() => {
+    const seen = window as unknown as { frameTime: number; drawnAt: number };
+    seen.drawnAt = 0;
+    const request = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (callback) =>
+      request((time) => {
+        seen.frameTime = time;
+        callback(time);
+      });
+    const clear = WebGL2RenderingContext.prototype.clear;
+    WebGL2RenderingContext.prototype.clear = function (mask) {
+      if (seen.drawnAt < 0) seen.drawnAt = seen.frameTime;
+      return clear.call(this, mask);
+    };
+  });
+  await openDemo(page, './slides/arcball/');
+  await expect(page.locator('.stage-canvas')).toBeVisible();
+  const frames = await page.evaluate(async () => {
+    const seen = window as unknown as { frameTime: number; drawnAt: number };
+    const twoFrames = () =>
+      new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    await twoFrames();
+    let renderedAt = -1;
+    const observer = new MutationObserver(() => {
+      if (renderedAt < 0) renderedAt = seen.frameTime;
+    });
+    observer.observe(document.querySelector('.demo-readouts') as HTMLElement, {
+      subtree: true,
+      childList: true,
+      characterData: true,
+    });
+    seen.drawnAt = -1;
+    (window as TestWindow).demoTest?.demo.setState({ q: [0, 0, Math.SQRT1_2, Math.SQRT1_2] });
+    await twoFrames();
+    observer.disconnect();
+    return { renderedAt, drawnAt: seen.drawnAt };
+  });
+  expect(frames.renderedAt).toBeGreaterThan(0);
+  expect(frames.drawnAt).toBe(frames.renderedAt);
+});
+
 /**
  * Counts, from before any script runs, what a demo could leave behind: listeners on window and
  * document, animation frames asked for and neither run nor cancelled, and live WebGL objects.
@@ -181,6 +226,7 @@ function countLeaks(): void {
 
 /** The slides moved onto the runtime so far (the others still mount themselves). */
 const ON_RUNTIME = new Set([
+  'arcball',
   'commutativity',
   'complex-numbers',
   'complex-product',
@@ -207,12 +253,20 @@ const ON_RUNTIME = new Set([
   'yaw-pitch-roll',
 ]);
 
+/** The pages whose demo runs on the runtime: those slides, and the playground (the arcball's demo). */
+const PAGES = [
+  ...slides
+    .filter((slide) => ON_RUNTIME.has(slide.slug))
+    .map((slide) => ({ name: slide.slug, path: `./slides/${slide.slug}/` })),
+  { name: 'playground', path: './playground/' },
+];
+
 test.describe('mounted and disposed 20 times, a demo leaves nothing behind', () => {
-  for (const slide of slides.filter((s) => ON_RUNTIME.has(s.slug))) {
-    test(slide.slug, async ({ page }) => {
+  for (const { name, path } of PAGES) {
+    test(name, async ({ page }) => {
       const problems = watchConsole(page);
       await page.addInitScript(countLeaks);
-      await openDemo(page, `./slides/${slide.slug}/`);
+      await openDemo(page, path);
       const settle = () =>
         page.evaluate(
           () =>

@@ -4,22 +4,22 @@
  * axis of the camera's, the object's or the world's frame; the orientation read as a quaternion,
  * as axis–angle and as Euler angles in any of the 24 conventions (whose sliders are there to try,
  * and to feel why they are a poor way to turn things). The model is the lettered cube, the
- * airplane, or the student's own OBJ file.
+ * airplane, or the student's own OBJ file (read by obj-file.ts, loaded when a file comes).
  */
 import { degToRad } from '../../math/angle';
-import type { ReadonlyQuat } from 'gl-matrix';
-import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import type { mat4, ReadonlyQuat } from 'gl-matrix';
+import { createGpuMesh } from '../../gl/buffers';
+import type { FrameInfo } from '../../gl/frame';
 import {
   createAirplane,
   createAxes,
   createAxisLines,
   createCube,
-  OBJ_MAX_BYTES,
   OBJ_MAX_TRIANGLES,
   type Mesh,
-  type ObjProblem,
 } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
+import { withResources } from '../../gl/resources';
 import { axisAngleFromQuat, conjugate, rotateVec3 } from '../../math/quat';
 import {
   EULER_SEQUENCES,
@@ -36,15 +36,14 @@ import {
   type Ball,
 } from '../../ui/pointer/arcball-control';
 import { ArcballOverlay, axisName } from '../../ui/pointer/arcball-overlay';
-import { bindUrlState } from '../../ui/demo/demo-state';
 import { h } from '../../ui/shell/dom';
 import { formatAngle, formatCount, formatNumber } from '../../ui/format/format';
 import { heading, legend, paragraph } from '../../ui/shell/localized';
-import { onPreferencesChange } from '../../ui/shell/preferences';
-import type { Demo, DemoContext } from '../../ui/shell/shell';
+import { getLanguage, type Language } from '../../ui/shell/preferences';
 import { createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { choice, defineState, quaternion, type QuatTuple } from '../../ui/demo/url-state';
+import type { DemoScope, DemoSpec, DemoView } from '../../ui/demo/runtime';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
 import { conventionChoice } from '../../ui/widgets/controls';
 import { RadioButtons } from '../../ui/widgets/radio-buttons';
@@ -90,6 +89,36 @@ const FRAME_NAME: Record<Exclude<Frame, 'none'>, Bilingual> = {
   world: { pt: 'do mundo', en: 'world' },
 };
 
+/** The turn buttons: 5° about a screen axis (1° with Shift), as the arrow keys and Q, E. */
+const TURNS: readonly { text: string; label: Bilingual; axis: 0 | 1 | 2; sign: 1 | -1 }[] = [
+  {
+    text: '←',
+    label: { pt: 'Girar 5° para a esquerda', en: 'Turn 5° to the left' },
+    axis: 1,
+    sign: -1,
+  },
+  {
+    text: '→',
+    label: { pt: 'Girar 5° para a direita', en: 'Turn 5° to the right' },
+    axis: 1,
+    sign: 1,
+  },
+  { text: '↑', label: { pt: 'Girar 5° para cima', en: 'Turn 5° upward' }, axis: 0, sign: -1 },
+  { text: '↓', label: { pt: 'Girar 5° para baixo', en: 'Turn 5° downward' }, axis: 0, sign: 1 },
+  {
+    text: '⟲',
+    label: { pt: 'Girar 5° no sentido anti-horário (Q)', en: 'Turn 5° counterclockwise (Q)' },
+    axis: 2,
+    sign: 1,
+  },
+  {
+    text: '⟳',
+    label: { pt: 'Girar 5° no sentido horário (E)', en: 'Turn 5° clockwise (E)' },
+    axis: 2,
+    sign: -1,
+  },
+];
+
 /** How far the mesh reaches from its origin (the point it turns about). */
 function reach(mesh: Mesh): number {
   let most = 0;
@@ -105,71 +134,19 @@ function reach(mesh: Mesh): number {
   return most || 1;
 }
 
-/** A problem with the student's file, said in both languages with its line number. */
-function objMessage(problem: ObjProblem): Bilingual {
-  switch (problem.kind) {
-    case 'statement':
-      return {
-        pt: `Linha ${problem.line}: “${problem.text}” não é uma instrução OBJ (esperava v, vn, vt, f, …).`,
-        en: `Line ${problem.line}: “${problem.text}” is not an OBJ statement (expected v, vn, vt, f, …).`,
-      };
-    case 'numbers':
-      return {
-        pt: `Linha ${problem.line}: “${problem.text}” não tem os números certos (um vértice é v x y z, com ponto decimal).`,
-        en: `Line ${problem.line}: “${problem.text}” does not have the right numbers (a vertex is v x y z, with a decimal point).`,
-      };
-    case 'corner':
-      return {
-        pt: `Linha ${problem.line}: o canto de face “${problem.text}” não é v, v/vt, v//vn nem v/vt/vn com índices inteiros.`,
-        en: `Line ${problem.line}: the face corner “${problem.text}” is not v, v/vt, v//vn or v/vt/vn with whole indices.`,
-      };
-    case 'index':
-      return {
-        pt: `Linha ${problem.line}: a face usa o índice ${problem.index} de ${problem.what}, mas até ali há ${problem.count} (os índices começam em 1, ou contam para trás a partir de −1).`,
-        en: `Line ${problem.line}: the face uses ${problem.what} index ${problem.index}, but there are ${problem.count} so far (indices start at 1, or count back from −1).`,
-      };
-    case 'face':
-      return {
-        pt: `Linha ${problem.line}: uma face precisa de pelo menos três cantos (“${problem.text}”).`,
-        en: `Line ${problem.line}: a face needs at least three corners (“${problem.text}”).`,
-      };
-    case 'triangles':
-      return {
-        pt: `Linha ${problem.line}: o modelo passa de ${formatCount(problem.limit, 'pt')} triângulos; simplifique-o (por exemplo com o Decimate do Blender).`,
-        en: `Line ${problem.line}: the model goes past ${formatCount(problem.limit, 'en')} triangles; simplify it (Blender’s Decimate, for one).`,
-      };
-    case 'empty':
-      return {
-        pt: 'O arquivo não tem nenhuma face (linhas f) para desenhar.',
-        en: 'The file has no faces (f lines) to draw.',
-      };
-    case 'extent':
-      return {
-        pt: 'Os vértices das faces não têm tamanho (estão todos num ponto) ou têm coordenadas grandes demais.',
-        en: 'The faces’ vertices have no size (they are all at one point) or have coordinates too large.',
-      };
-  }
-}
-
-/** A file name as the page shows it: printable and not too long. */
-function shownName(name: string): string {
-  const chars = Array.from(name.replace(/[\p{Cc}]/gu, ''));
-  return chars.length > 40 ? `${chars.slice(0, 39).join('')}…` : chars.join('');
-}
-
 export interface ArcballDemoOptions {
   /** The playground shows the demo at full size and links back to the slide instead. */
   readonly page: 'slide' | 'playground';
 }
 
-export function createArcballDemo(context: DemoContext, options: ArcballDemoOptions): Demo {
-  const url = bindUrlState(STATE, context);
-  const values = url.values;
-  const cleanups: (() => void)[] = [];
-  const listen = (fn: () => void) => cleanups.push(onPreferencesChange(fn));
-  context.stage.closest('.demo')?.classList.add('arcball-demo');
+/** The demo, for the slide or the playground to mount. */
+export function arcballDemo(options: ArcballDemoOptions): DemoSpec<typeof STATE.schema> {
+  return { state: STATE, setup: (demo) => setupArcball(demo, options) };
+}
 
-  const orientation = Float64Array.from(values.q);
+function setupArcball(demo: DemoScope<typeof STATE.schema>, options: ArcballDemoOptions): DemoView {
+  const { context, values } = demo;
+  context.stage.closest('.demo')?.classList.add('arcball-demo');
   const viewToWorld = viewToWorldOf(CAMERA.azimuth, CAMERA.elevation);
   const worldToView = conjugate(new Float64Array(4), viewToWorld);
   const worldAxesInView = [0, 1, 2].map((i) =>
@@ -182,105 +159,97 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
 
   // ——— The student's OBJ model ———
   let objMesh: Mesh | null = null;
-  let objName = '';
+  /** Counts the files read: the one on the GPU is sent again when it is behind. */
+  let objVersion = 0;
   /** The link asked for the student's file, which a link cannot carry: say so, show the cube. */
   const objLost = values.model === 'obj';
-  if (objLost) {
-    values.model = 'cube';
-    url.save();
-  }
+  if (objLost) demo.set({ model: 'cube' });
 
   // ——— The 3D view ———
-  let renderer: MeshRenderer | undefined;
-  let gl: WebGL2RenderingContext | undefined;
-  const meshes: Partial<Record<Model, { gpu: GpuMesh; reach: number }>> = {};
-  let bodyAxes: GpuMesh | undefined;
-  let worldAxes: GpuMesh | undefined;
   const cube = createCube(1);
   const airplane = createAirplane();
-  /** Puts the student's mesh on the GPU; `replace` frees the one there (not after a context loss). */
-  const uploadObj = (replace: boolean) => {
-    if (replace) meshes.obj?.gpu.dispose();
-    delete meshes.obj;
-    if (gl && objMesh) meshes.obj = { gpu: createGpuMesh(gl, objMesh), reach: reach(objMesh) };
-  };
+  const fit = (gl: WebGL2RenderingContext, mesh: Mesh) => ({
+    gpu: createGpuMesh(gl, mesh),
+    reach: reach(mesh),
+  });
 
   const overlay = new ArcballOverlay();
   let ball: Ball = { cx: 0, cy: 0, r: 1 };
-  const stage = createStage(
-    context.stage,
-    {
-      pt: 'Um modelo dentro de uma esfera de rotação (arcball). Arraste sobre a esfera para girá-lo; com o foco aqui, as setas giram 5° (1° com Shift), Q e E giram no plano da tela e R recomeça.',
-      en: 'A model inside a rotation sphere (arcball). Drag on the sphere to turn it; with focus here, the arrow keys turn it by 5° (1° with Shift), Q and E turn it in the screen’s plane and R resets.',
-    },
-    {
-      setup(context) {
-        gl = context;
-        renderer = new MeshRenderer(context);
-        meshes.cube = { gpu: createGpuMesh(context, cube), reach: reach(cube) };
-        meshes.airplane = { gpu: createGpuMesh(context, airplane), reach: reach(airplane) };
-        // After a context loss every old GL object is gone: nothing to free, all to make again.
-        uploadObj(false);
-        bodyAxes = createGpuMesh(context, createAxes(1));
-        worldAxes = createGpuMesh(context, createAxisLines(1));
+  const stage = demo.view(
+    createStage(
+      context.stage,
+      {
+        pt: 'Um modelo dentro de uma esfera de rotação (arcball). Arraste sobre a esfera para girá-lo; com o foco aqui, as setas giram 5° (1° com Shift), Q e E giram no plano da tela e R recomeça.',
+        en: 'A model inside a rotation sphere (arcball). Drag on the sphere to turn it; with focus here, the arrow keys turn it by 5° (1° with Shift), Q and E turn it in the screen’s plane and R resets.',
       },
-      draw(context, _frame, viewProjection) {
-        context.clearColor(0.97, 0.965, 0.95, 1);
-        context.clear(context.COLOR_BUFFER_BIT | context.DEPTH_BUFFER_BIT);
-        measure();
-        const model = meshes[values.model] ?? meshes.cube;
-        if (!renderer || !model || !bodyAxes || !worldAxes || !stage) return;
-        // The model's bounding sphere fills MODEL_FRACTION of the ball, whatever the view's shape.
-        const halfHeight = stage.canvas.clientHeight / 2 || 1;
-        const radius =
-          MODEL_FRACTION * (ball.r / halfHeight) * CAMERA.distance * Math.tan(FIELD_OF_VIEW / 2);
-        const view = control?.view();
-        // A little more ambient light than the lesson's default: the model turns every way, and
-        // the faces turned from the light must stay readable.
-        renderer.begin(viewProjection, { ambient: 0.52 });
-        // A student's file may wind its faces either way: draw both sides.
-        if (values.model === 'obj') context.disable(context.CULL_FACE);
-        renderer.draw(model.gpu, orientation, CAMERA.target, radius / model.reach);
-        context.enable(context.CULL_FACE);
-        if (view?.frame === 'body')
-          renderer.draw(bodyAxes, orientation, CAMERA.target, 1.3 * radius);
-        if (view?.frame === 'world') {
-          renderer.begin(viewProjection, { ambient: 0.6 });
-          renderer.draw(worldAxes, [0, 0, 0, 1], CAMERA.target, 1.25 * radius);
-        }
-        if (view)
-          overlay.render({
-            ball,
-            width: stage.canvas.offsetWidth,
-            height: stage.canvas.offsetHeight,
-            view,
-            worldAxes: worldAxesInView,
-            dragLabel: view.from && view.to ? dragText(view.from, view.to) : '',
-          });
+      withResources(
+        (gl) => ({
+          renderer: new MeshRenderer(gl),
+          models: { cube: fit(gl, cube), airplane: fit(gl, airplane) } as Partial<
+            Record<Model, ReturnType<typeof fit>>
+          >,
+          /** The student's file on the GPU (after a context loss, none: it is sent again). */
+          objVersion: 0,
+          bodyAxes: createGpuMesh(gl, createAxes(1)),
+          worldAxes: createGpuMesh(gl, createAxisLines(1)),
+        }),
+        (gl, gpu, _frame: FrameInfo, viewProjection: mat4) => {
+          gl.clearColor(0.97, 0.965, 0.95, 1);
+          gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+          measure();
+          if (objMesh && gpu.objVersion !== objVersion) {
+            gpu.models.obj?.gpu.dispose();
+            gpu.models.obj = fit(gl, objMesh);
+            gpu.objVersion = objVersion;
+          }
+          const { renderer, bodyAxes, worldAxes } = gpu;
+          const model = gpu.models[values.model] ?? gpu.models.cube;
+          if (!model || !stage) return;
+          // The model's bounding sphere fills MODEL_FRACTION of the ball, whatever the view's shape.
+          const halfHeight = stage.canvas.clientHeight / 2 || 1;
+          const radius =
+            MODEL_FRACTION * (ball.r / halfHeight) * CAMERA.distance * Math.tan(FIELD_OF_VIEW / 2);
+          const view = control?.view();
+          // A little more ambient light than the lesson's default: the model turns every way, and
+          // the faces turned from the light must stay readable.
+          renderer.begin(viewProjection, { ambient: 0.52 });
+          // A student's file may wind its faces either way: draw both sides.
+          if (values.model === 'obj') gl.disable(gl.CULL_FACE);
+          renderer.draw(model.gpu, values.q, CAMERA.target, radius / model.reach);
+          gl.enable(gl.CULL_FACE);
+          if (view?.frame === 'body')
+            renderer.draw(bodyAxes, values.q, CAMERA.target, 1.3 * radius);
+          if (view?.frame === 'world') {
+            renderer.begin(viewProjection, { ambient: 0.6 });
+            renderer.draw(worldAxes, [0, 0, 0, 1], CAMERA.target, 1.25 * radius);
+          }
+          if (view)
+            overlay.render({
+              ball,
+              width: stage.canvas.offsetWidth,
+              height: stage.canvas.offsetHeight,
+              view,
+              worldAxes: worldAxesInView,
+              dragLabel: view.from && view.to ? dragText(view.from, view.to) : '',
+            });
+        },
+      ),
+      { ...CAMERA, target: [...CAMERA.target] },
+      {
+        orbit: false,
+        // Modifier keys only where there is a mouse (and so, most likely, a keyboard).
+        hint:
+          typeof matchMedia === 'function' && !matchMedia('(any-pointer: fine)').matches
+            ? {
+                pt: 'Arraste sobre a esfera para girar o modelo. Os botões “Restringir a um eixo” limitam o giro a um eixo da câmera, do objeto ou do mundo.',
+                en: 'Drag on the sphere to turn the model. The “Constrain to an axis” buttons limit the turn to one axis of the camera, the object or the world.',
+              }
+            : {
+                pt: 'Arraste sobre a esfera para girar o modelo. Segure Shift, Ctrl ou Alt para girar só em torno de um eixo da câmera, do objeto ou do mundo.',
+                en: 'Drag on the sphere to turn the model. Hold Shift, Ctrl or Alt to turn only about one axis of the camera, the object or the world.',
+              },
       },
-      teardown() {
-        renderer?.dispose();
-        for (const model of Object.values(meshes)) model.gpu.dispose();
-        bodyAxes?.dispose();
-        worldAxes?.dispose();
-        gl = undefined;
-      },
-    },
-    { ...CAMERA, target: [...CAMERA.target] },
-    {
-      orbit: false,
-      // Modifier keys only where there is a mouse (and so, most likely, a keyboard).
-      hint:
-        typeof matchMedia === 'function' && !matchMedia('(any-pointer: fine)').matches
-          ? {
-              pt: 'Arraste sobre a esfera para girar o modelo. Os botões “Restringir a um eixo” limitam o giro a um eixo da câmera, do objeto ou do mundo.',
-              en: 'Drag on the sphere to turn the model. The “Constrain to an axis” buttons limit the turn to one axis of the camera, the object or the world.',
-            }
-          : {
-              pt: 'Arraste sobre a esfera para girar o modelo. Segure Shift, Ctrl ou Alt para girar só em torno de um eixo da câmera, do objeto ou do mundo.',
-              en: 'Drag on the sphere to turn the model. Hold Shift, Ctrl or Alt to turn only about one axis of the camera, the object or the world.',
-            },
-    },
+    ),
   );
   const canvas = stage?.canvas;
   const frameElement = canvas?.parentElement;
@@ -324,36 +293,34 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   }
 
   // ——— Orientation: every change goes through here ———
-  const field = STATE.schema.q;
-  /** Where the orientation goes, rounded as the URL keeps it, so a copied link shows the same. */
-  function setOrientation(q: ReadonlyQuat, speak: boolean): void {
-    const decoded = field.decode(field.encode(Array.from(q) as unknown as QuatTuple), 'q');
-    const settled = decoded.ok ? decoded.value : field.default;
-    orientation.set(settled);
-    values.q = settled;
-    url.save();
-    render(speak);
-    stage?.requestRender();
+  /** Where the orientation goes (rounded as the URL keeps it, so a copied link shows the same). */
+  function setOrientation(q: ReadonlyQuat, settled: boolean): void {
+    demo.set({ q: Array.from(q) as unknown as QuatTuple }, { settled });
+    // Published at once (tests read it after each key); the readouts follow at the next frame.
+    if (canvas) canvas.dataset.quaternion = Array.from(values.q).join(',');
   }
 
   const control = canvas
-    ? new ArcballControl({
-        element: canvas,
-        ball: () => ball,
-        viewToWorld: () => viewToWorld,
-        orientation: () => orientation,
-        constraint: () => values.axes,
-        onChange: (q, phase) => {
-          setOrientation(q, phase !== 'drag');
-          if (phase !== 'drag') publishConstraint();
-        },
-        onReset: reset,
-        onView: () => {
-          publishConstraint();
-          renderFrameLine();
-          stage?.requestRender();
-        },
-      })
+    ? demo.own(
+        new ArcballControl({
+          element: canvas,
+          ball: () => ball,
+          viewToWorld: () => viewToWorld,
+          orientation: () => values.q,
+          constraint: () => values.axes,
+          onChange: (q, phase) => {
+            setOrientation(q, phase !== 'drag');
+            if (phase !== 'drag') publishConstraint();
+          },
+          onReset: reset,
+          onView: () => {
+            publishConstraint();
+            renderFrameLine();
+            // A hover or a held key: the overlay is redrawn, the state is the same.
+            stage?.requestRender();
+          },
+        }),
+      )
     : null;
   /** The constraint in effect, a held Shift, Ctrl or Alt included (it outranks the buttons). */
   function renderFrameLine(): void {
@@ -392,24 +359,24 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   }
 
   // ——— Under the view: the model, and the student's own file ———
-  const models = new RadioButtons<Model>(
-    { pt: 'Modelo', en: 'Model' },
-    [
-      {
-        label: { pt: 'dentro da esfera', en: 'inside the sphere' },
-        options: [
-          { value: 'cube', label: { pt: 'Cubo', en: 'Cube' } },
-          { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
-          { value: 'obj', label: { pt: 'Seu arquivo OBJ', en: 'Your OBJ file' } },
+  const models = demo.control(
+    'model',
+    (value, input) =>
+      new RadioButtons<Model>(
+        { pt: 'Modelo', en: 'Model' },
+        [
+          {
+            label: { pt: 'dentro da esfera', en: 'inside the sphere' },
+            options: [
+              { value: 'cube', label: { pt: 'Cubo', en: 'Cube' } },
+              { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
+              { value: 'obj', label: { pt: 'Seu arquivo OBJ', en: 'Your OBJ file' } },
+            ],
+          },
         ],
-      },
-    ],
-    values.model,
-    (model) => {
-      values.model = model;
-      url.save();
-      stage?.requestRender();
-    },
+        value,
+        input,
+      ),
   );
   models.element.classList.add('model-choice');
   const objRadio = models.element.querySelector<HTMLInputElement>('input[value="obj"]');
@@ -444,74 +411,26 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
     statusBad = bad;
     renderStatus();
   };
-  renderStatus();
-  listen(renderStatus);
 
   let loading = 0;
   async function load(file: File): Promise<void> {
     const ticket = ++loading;
-    const name = shownName(file.name);
-    if (file.size > OBJ_MAX_BYTES) {
-      const size = file.size / (1024 * 1024);
-      say(
-        {
-          pt: `“${name}” tem ${formatNumber(size, 1, 'pt')} MB; o limite é 10 MB. Simplifique o modelo e tente de novo.`,
-          en: `“${name}” is ${formatNumber(size, 1, 'en')} MB; the limit is 10 MB. Simplify the model and try again.`,
-        },
-        true,
-      );
-      return;
-    }
-    say({ pt: `Lendo “${name}”…`, en: `Reading “${name}”…` }, false);
-    let text: string;
-    try {
-      text = await file.text();
-    } catch {
-      if (ticket === loading)
-        say(
-          {
-            pt: `Não foi possível ler “${name}”.`,
-            en: `Could not read “${name}”.`,
-          },
-          true,
-        );
-      return;
-    }
-    if (ticket !== loading) return;
-    const { parseObj } = await import('../../gl/geometry/obj');
-    if (ticket !== loading) return;
-    const result = parseObj(text);
-    if (!result.ok) {
-      const message = objMessage(result.problem);
-      say(
-        { pt: `“${name}” recusado. ${message.pt}`, en: `“${name}” refused. ${message.en}` },
-        true,
-      );
-      return;
-    }
-    objMesh = result.mesh;
-    objName = name;
-    uploadObj(true);
+    const { readObjFile } = await import('./obj-file');
+    const mesh = await readObjFile(file, (text, bad) => {
+      if (ticket === loading) say(text, bad);
+    });
+    if (!mesh || ticket !== loading) return;
+    objMesh = mesh;
+    objVersion++;
     if (objRadio) objRadio.disabled = false;
-    models.set('obj');
-    values.model = 'obj';
-    url.save();
-    const triangles = result.triangles;
-    say(
-      {
-        pt: `“${objName}”: ${formatCount(triangles, 'pt')} ${triangles === 1 ? 'triângulo' : 'triângulos'}, ${formatCount(result.vertices, 'pt')} vértices, centrado e ajustado à esfera.`,
-        en: `“${objName}”: ${formatCount(triangles, 'en')} ${triangles === 1 ? 'triangle' : 'triangles'}, ${formatCount(result.vertices, 'en')} vertices, centred and fitted to the sphere.`,
-      },
-      false,
-    );
-    stage?.requestRender();
+    demo.set({ model: 'obj' });
   }
   const onFile = () => {
     const file = fileInput.files?.[0];
     if (file) void load(file);
     fileInput.value = '';
   };
-  fileInput.addEventListener('change', onFile);
+  demo.listen(fileInput, 'change', onFile);
 
   // Dropping a file on the view (or anywhere near it) loads it; elsewhere it must not open the
   // file in the tab, which would leave the lesson.
@@ -536,91 +455,50 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   const onWindowDrag = (event: DragEvent) => {
     if (hasFiles(event)) event.preventDefault();
   };
-  context.stage.addEventListener('dragover', onDragOver);
-  context.stage.addEventListener('dragleave', onDragLeave);
-  context.stage.addEventListener('drop', onDrop);
-  window.addEventListener('dragover', onWindowDrag);
-  window.addEventListener('drop', onWindowDrag);
-  cleanups.push(() => {
-    context.stage.removeEventListener('dragover', onDragOver);
-    context.stage.removeEventListener('dragleave', onDragLeave);
-    context.stage.removeEventListener('drop', onDrop);
-    window.removeEventListener('dragover', onWindowDrag);
-    window.removeEventListener('drop', onWindowDrag);
-    fileInput.removeEventListener('change', onFile);
-  });
+  demo.listen(context.stage, 'dragover', onDragOver);
+  demo.listen(context.stage, 'dragleave', onDragLeave);
+  demo.listen(context.stage, 'drop', onDrop);
+  demo.listen(window, 'dragover', onWindowDrag);
+  demo.listen(window, 'drop', onWindowDrag);
   context.stage.append(h('div', { className: 'model-row' }, models.element, fileButton), status);
 
   // ——— Controls: the constraint, turns by buttons, Euler angles ———
-  const frames = new RadioButtons<Frame>(
-    { pt: 'Restringir a um eixo', en: 'Constrain to an axis' },
-    [
-      {
-        label: {
-          pt: 'o eixo mais próximo do início do arrasto',
-          en: 'the axis nearest where the drag starts',
-        },
-        options: FRAMES.map((frame) => ({ value: frame, label: FRAME_TEXT[frame] })),
-      },
-    ],
-    values.axes,
-    (frame) => {
-      values.axes = frame;
-      url.save();
-      render(false);
-      stage?.requestRender();
-    },
+  const frames = demo.control(
+    'axes',
+    (value, input) =>
+      new RadioButtons<Frame>(
+        { pt: 'Restringir a um eixo', en: 'Constrain to an axis' },
+        [
+          {
+            label: {
+              pt: 'o eixo mais próximo do início do arrasto',
+              en: 'the axis nearest where the drag starts',
+            },
+            options: FRAMES.map((frame) => ({ value: frame, label: FRAME_TEXT[frame] })),
+          },
+        ],
+        value,
+        input,
+      ),
   );
 
-  const turnButton = (
-    text: string,
-    label: Bilingual,
-    axis: 0 | 1 | 2,
-    sign: 1 | -1,
-  ): HTMLButtonElement => {
+  const turnButton = ({ text, axis, sign }: (typeof TURNS)[number]): HTMLButtonElement => {
     const button = h('button', { type: 'button', className: 'turn-button' }, text);
-    const render = () => {
-      const words = t(label);
-      button.setAttribute('aria-label', words);
-      button.title = words;
-    };
-    render();
-    listen(render);
-    button.addEventListener('click', (event) =>
+    demo.listen<MouseEvent>(button, 'click', (event) =>
       control?.turn(axis, sign * (event.shiftKey ? FINE_KEY_STEP : KEY_STEP)),
     );
     return button;
   };
-  const turns = h(
-    'div',
-    { className: 'turn-pad' },
-    turnButton('←', { pt: 'Girar 5° para a esquerda', en: 'Turn 5° to the left' }, 1, -1),
-    turnButton('→', { pt: 'Girar 5° para a direita', en: 'Turn 5° to the right' }, 1, 1),
-    turnButton('↑', { pt: 'Girar 5° para cima', en: 'Turn 5° upward' }, 0, -1),
-    turnButton('↓', { pt: 'Girar 5° para baixo', en: 'Turn 5° downward' }, 0, 1),
-    turnButton(
-      '⟲',
-      { pt: 'Girar 5° no sentido anti-horário (Q)', en: 'Turn 5° counterclockwise (Q)' },
-      2,
-      1,
-    ),
-    turnButton('⟳', { pt: 'Girar 5° no sentido horário (E)', en: 'Turn 5° clockwise (E)' }, 2, -1),
-  );
+  const turnButtons = TURNS.map(turnButton);
+  const turns = h('div', { className: 'turn-pad' }, ...turnButtons);
   const resetButton = h('button', { type: 'button', className: 'reset-button' });
-  const renderReset = () => (resetButton.textContent = t({ pt: 'Recomeçar (R)', en: 'Reset (R)' }));
-  renderReset();
-  listen(renderReset);
-  resetButton.addEventListener('click', reset);
+  demo.listen(resetButton, 'click', reset);
 
-  const sequence = conventionChoice(values.seq, (seq) => {
-    values.seq = seq;
-    url.save();
-    buildSliders();
-    render(false);
-  });
+  const sequence = demo.control('seq', conventionChoice);
   const angles = new Float64Array(3);
   const next = new Float64Array(4);
   let sliders: AngleSlider[] = [];
+  demo.own(() => sliders.forEach((slider) => slider.dispose()));
   const sliderBox = h('div', { className: 'euler-sliders' });
   /** The three sliders of the convention: outer angles over a full turn, the middle one half. */
   function buildSliders(): void {
@@ -628,7 +506,7 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
     const seq = values.seq;
     const letters = seq.split('');
     const proper = isProperEuler(seq);
-    eulerFromQuat(angles, orientation, seq);
+    eulerFromQuat(angles, values.q, seq);
     sliders = [0, 1, 2].map(
       (i) =>
         new AngleSlider({
@@ -648,7 +526,6 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
     );
     sliderBox.replaceChildren(...sliders.map((s) => s.element));
   }
-  buildSliders();
   const lockNote = h('p', { className: 'lock-note', role: 'status' });
 
   const playgroundLink = h('a', { className: 'page-link' });
@@ -672,11 +549,9 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
       playgroundLink.rel = 'noopener';
     }
   };
-  renderLink();
-  listen(renderLink);
   // The link carries the current state; refreshed when the reader goes for it.
-  playgroundLink.addEventListener('pointerenter', renderLink);
-  playgroundLink.addEventListener('focus', renderLink);
+  demo.listen(playgroundLink, 'pointerenter', renderLink);
+  demo.listen(playgroundLink, 'focus', renderLink);
 
   context.controls.append(
     frames.element,
@@ -708,7 +583,7 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   );
 
   // ——— Readouts ———
-  const quaternionReadout = new QuaternionReadout(4);
+  const quaternionReadout = demo.own(new QuaternionReadout(4));
   const axisAngleLine = h('p', { className: 'readout-line axis-angle-line' });
   const frameLine = h('p', { className: 'readout-line frame-line' });
   context.readouts.append(
@@ -719,72 +594,77 @@ export function createArcballDemo(context: DemoContext, options: ArcballDemoOpti
   );
 
   const axis = new Float64Array(3);
-  function render(speak: boolean): void {
-    quaternionReadout.set(orientation);
-    const angle = axisAngleFromQuat(axis, orientation);
-    axisAngleLine.textContent =
-      angle === 0
-        ? t({
-            pt: 'Eixo–ângulo: nenhuma rotação (θ = 0).',
-            en: 'Axis–angle: no rotation (θ = 0).',
-          })
-        : t(
-            {
-              pt: 'Eixo–ângulo: θ = {angle} em torno de a = ({x}; {y}; {z}).',
-              en: 'Axis–angle: θ = {angle} about a = ({x}, {y}, {z}).',
-            },
-            {
-              angle: formatAngle(angle),
-              x: formatNumber(axis[0] as number, 3),
-              y: formatNumber(axis[1] as number, 3),
-              z: formatNumber(axis[2] as number, 3),
-            },
-          );
-    renderFrameLine();
-    // The sliders follow the orientation (the reading of it in the chosen convention).
-    eulerFromQuat(angles, orientation, values.seq);
-    sliders.forEach((slider, i) => slider.set(angles[i] as number));
-    const lock = gimbalLockDistance(angles, values.seq);
-    const letters = values.seq.split('');
-    const beta = formatAngle(angles[1] as number);
-    lockNote.classList.toggle('bad', lock < 0.05);
-    lockNote.textContent =
-      lock < 1e-6
-        ? t(
-            {
-              pt: 'Gimbal lock: com β = {beta}, o 1º e o 3º giro são em torno do mesmo eixo. α e γ fazem a mesma coisa, e a leitura põe tudo em um deles.',
-              en: 'Gimbal lock: with β = {beta}, turns 1 and 3 are about the same axis. α and γ do the same thing, and the reading puts it all in one of them.',
-            },
-            { beta },
-          )
-        : lock < 0.05
+  let wordsIn: Language | null = null;
+  return {
+    render({ cause, settled, changed }) {
+      // The words that follow the language only (not rewritten at every move of a drag).
+      if (getLanguage() !== wordsIn) {
+        wordsIn = getLanguage();
+        for (const [i, button] of turnButtons.entries()) {
+          const words = t((TURNS[i] as (typeof TURNS)[number]).label);
+          button.setAttribute('aria-label', words);
+          button.title = words;
+        }
+        resetButton.textContent = t({ pt: 'Recomeçar (R)', en: 'Reset (R)' });
+        renderStatus();
+        renderLink();
+      }
+      if (changed.has('seq')) buildSliders();
+      quaternionReadout.set(values.q);
+      const angle = axisAngleFromQuat(axis, values.q);
+      axisAngleLine.textContent =
+        angle === 0
+          ? t({
+              pt: 'Eixo–ângulo: nenhuma rotação (θ = 0).',
+              en: 'Axis–angle: no rotation (θ = 0).',
+            })
+          : t(
+              {
+                pt: 'Eixo–ângulo: θ = {angle} em torno de a = ({x}; {y}; {z}).',
+                en: 'Axis–angle: θ = {angle} about a = ({x}, {y}, {z}).',
+              },
+              {
+                angle: formatAngle(angle),
+                x: formatNumber(axis[0] as number, 3),
+                y: formatNumber(axis[1] as number, 3),
+                z: formatNumber(axis[2] as number, 3),
+              },
+            );
+      renderFrameLine();
+      // The sliders follow the orientation (the reading of it in the chosen convention).
+      eulerFromQuat(angles, values.q, values.seq);
+      sliders.forEach((slider, i) => slider.set(angles[i] as number));
+      const lock = gimbalLockDistance(angles, values.seq);
+      const letters = values.seq.split('');
+      const beta = formatAngle(angles[1] as number);
+      lockNote.classList.toggle('bad', lock < 0.05);
+      lockNote.textContent =
+        lock < 1e-6
           ? t(
               {
-                pt: 'Perto do gimbal lock (β = {beta}): pequenos giros da esfera fazem α e γ saltarem.',
-                en: 'Near gimbal lock (β = {beta}): small turns of the sphere make α and γ jump.',
+                pt: 'Gimbal lock: com β = {beta}, o 1º e o 3º giro são em torno do mesmo eixo. α e γ fazem a mesma coisa, e a leitura põe tudo em um deles.',
+                en: 'Gimbal lock: with β = {beta}, turns 1 and 3 are about the same axis. α and γ do the same thing, and the reading puts it all in one of them.',
               },
               { beta },
             )
-          : t(
-              {
-                pt: 'Os giros em torno de {a} e {c} estão longe de se alinhar.',
-                en: 'The turns about {a} and {c} are far from lining up.',
-              },
-              { a: letters[0] as string, c: letters[2] as string },
-            );
-    if (canvas) canvas.dataset.quaternion = Array.from(orientation).join(',');
-    if (speak) context.announce(`${quaternionReadout.summary()}. ${axisAngleLine.textContent}`);
-  }
-  listen(() => render(false));
-  render(false);
-
-  return {
-    dispose() {
-      control?.dispose();
-      stage?.dispose();
-      for (const widget of [models, frames, sequence, quaternionReadout, ...sliders])
-        widget.dispose();
-      for (const cleanup of cleanups) cleanup();
+          : lock < 0.05
+            ? t(
+                {
+                  pt: 'Perto do gimbal lock (β = {beta}): pequenos giros da esfera fazem α e γ saltarem.',
+                  en: 'Near gimbal lock (β = {beta}): small turns of the sphere make α and γ jump.',
+                },
+                { beta },
+              )
+            : t(
+                {
+                  pt: 'Os giros em torno de {a} e {c} estão longe de se alinhar.',
+                  en: 'The turns about {a} and {c} are far from lining up.',
+                },
+                { a: letters[0] as string, c: letters[2] as string },
+              );
+      if (canvas) canvas.dataset.quaternion = Array.from(values.q).join(',');
+      if (cause === 'state' && settled && changed.has('q'))
+        context.announce(`${quaternionReadout.summary()}. ${axisAngleLine.textContent}`);
     },
   };
 }

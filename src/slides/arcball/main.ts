@@ -3,7 +3,7 @@
  * reader drags to turn it (the demo itself is in demo.ts, shared with the playground page).
  */
 import 'katex/dist/katex.min.css';
-import { mountSlide } from '../../ui/shell/shell';
-import { createArcballDemo } from './demo';
+import { mountDemo } from '../../ui/demo/runtime';
+import { arcballDemo } from './demo';
 
-mountSlide((context) => createArcballDemo(context, { page: 'slide' }));
+mountDemo(arcballDemo({ page: 'slide' }));
