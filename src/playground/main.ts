@@ -4,25 +4,14 @@
  * the screen, so a refused file is also said over the figure (refusal-over-figure.ts, loaded
  * beside the page: it is needed at the first dropped file, not for the first frame).
  */
-import { createArcballDemo } from '../slides/arcball/demo';
-import { mountSlide } from '../ui/shell/shell';
+import { setupArcball, STATE } from '../slides/arcball/demo';
+import { mountDemo } from '../ui/demo/runtime';
 
-mountSlide((context) => {
-  const demo = createArcballDemo(context, { page: 'playground' });
-  let disposed = false;
-  let refusals: { dispose(): void } | null = null;
-  void import('./refusal-over-figure').then(
-    ({ showRefusalsOverFigure }) => {
-      if (!disposed) refusals = showRefusalsOverFigure(context.stage);
-    },
-    // Not loaded (offline before any visit): the status line under the figure still says it.
-    () => {},
+mountDemo(STATE, (demo) => {
+  const view = setupArcball(demo, { page: 'playground' });
+  // Not loaded (offline before any visit): the status line under the figure still says it.
+  demo.load(import('./refusal-over-figure'), ({ showRefusalsOverFigure }) =>
+    showRefusalsOverFigure(demo.context.stage),
   );
-  return {
-    dispose() {
-      disposed = true;
-      refusals?.dispose();
-      demo.dispose();
-    },
-  };
+  return view;
 });
