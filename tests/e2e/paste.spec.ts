@@ -8,6 +8,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { quatFromEuler, type EulerSequence } from '../../src/math/euler';
 import { normalizeQuat } from '../../src/math/quat';
 import { watchConsole } from './console';
+import { afterRender } from './frames';
 
 type Quat = readonly [number, number, number, number];
 
@@ -134,7 +135,7 @@ function urlRotation(page: Page): number[] {
   return q ? q.split(',').map(Number) : [];
 }
 
-/** The same from its quaternion fields (4 decimals, shown at once; the address waits 150 ms). */
+/** The same from its quaternion fields (4 decimals), as the demo's render after a paste wrote them. */
 async function fieldRotation(page: Page): Promise<number[]> {
   const [w, x, y, z] = await page
     .locator('.quaternion-fields input')
@@ -176,6 +177,7 @@ test('readouts copied off the slides, in both languages, paste back as their rot
       `${where}: ${JSON.stringify(text)} → ${await result.innerText()}`,
     ).not.toHaveAttribute('aria-invalid', 'true');
     if (tolerance >= 1e-4) {
+      await afterRender(page);
       const shown = await fieldRotation(page);
       expect(
         distance(shown, rotation),

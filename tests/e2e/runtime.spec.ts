@@ -198,6 +198,7 @@ const ON_RUNTIME = new Set([
   'quaternion-rotation',
   'quaternion-to-axis-angle',
   'quaternion-to-matrix',
+  'representations',
   'rotating-points',
   'rotation-matrices',
   'rotation-order',

@@ -13,8 +13,11 @@ export class NumberFields {
   readonly inputs: HTMLInputElement[];
   private readonly error: HTMLElement;
   private errorText: Bilingual | null = null;
-  /** The fields' text as last written, to tell an edit from a look. */
-  private shown = '';
+  /**
+   * Each field's text as last written or committed, to tell an edit from a look. A field `write`
+   * skips (being typed in) keeps its earlier text here, so what is typed there still commits.
+   */
+  private shown: string[] = [];
   private readonly unsubscribe: () => void;
 
   constructor(labels: readonly string[], className: string, onCommit: () => void) {
@@ -35,7 +38,10 @@ export class NumberFields {
     // changed since it was last shown, so typing x, y, z one by one does not turn the model at
     // every field, and Enter followed by leaving the field commits once.
     const commitIfChanged = () => {
-      if (this.text() !== this.shown) onCommit();
+      const text = this.inputs.map((input) => input.value);
+      if (text.every((value, i) => value === this.shown[i])) return;
+      this.shown = text;
+      onCommit();
     };
     for (const input of this.inputs) {
       input.addEventListener('keydown', (event) => {
@@ -121,15 +127,11 @@ export class NumberFields {
       const input = this.inputs[i];
       if (input && (force || document.activeElement !== input)) {
         input.value = formatNumber(value, digits);
+        this.shown[i] = input.value;
       } else all = false;
       input?.removeAttribute('aria-invalid');
     });
-    this.shown = this.text();
     if (all && this.errorText) this.fail(null);
-  }
-
-  private text(): string {
-    return this.inputs.map((input) => input.value).join('\u0000');
   }
 
   fail(message: Bilingual | null, mark = false): void {
