@@ -195,6 +195,7 @@ const ON_RUNTIME = new Set([
   'multi-key-interpolation',
   'quaternion-interpolation',
   'quaternion-product',
+  'quaternion-properties',
   'quaternion-rotation',
   'quaternion-to-axis-angle',
   'quaternion-to-matrix',
