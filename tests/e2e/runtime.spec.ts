@@ -224,45 +224,9 @@ function countLeaks(): void {
   });
 }
 
-/** The slides moved onto the runtime so far (the others still mount themselves). */
-const ON_RUNTIME = new Set([
-  'arcball',
-  'commutativity',
-  'complex-numbers',
-  'complex-product',
-  'complex-rotation',
-  'equivalences',
-  'euler-formula',
-  'euler-interpolation',
-  'euler-matrices',
-  'euler-sequences',
-  'exercise',
-  'gimbal-lock',
-  'hyperspheres',
-  'lerp-slerp',
-  'matrix-representation',
-  'multi-key-interpolation',
-  'quaternion-interpolation',
-  'quaternion-product',
-  'quaternion-rotation',
-  'quaternion-to-axis-angle',
-  'quaternion-to-matrix',
-  'quaternions',
-  'rotating-points',
-  'rotation-matrices',
-  'rotation-order',
-  'rotations',
-  'sphere-rotation',
-  'spheres',
-  'unit-quaternions',
-  'yaw-pitch-roll',
-]);
-
-/** The pages whose demo runs on the runtime: those slides, and the playground (the arcball's demo). */
+/** Every page with a demo: the slides, and the playground (the arcball's demo). */
 const PAGES = [
-  ...slides
-    .filter((slide) => ON_RUNTIME.has(slide.slug))
-    .map((slide) => ({ name: slide.slug, path: `./slides/${slide.slug}/` })),
+  ...slides.map((slide) => ({ name: slide.slug, path: `./slides/${slide.slug}/` })),
   { name: 'playground', path: './playground/' },
 ];
 

@@ -21,7 +21,7 @@ import { actionButton, heading, legend, paragraph } from '../../ui/shell/localiz
 import { getLanguage, type Language } from '../../ui/shell/preferences';
 import { formatVector } from '../../ui/format/quaternion-text';
 import { directionAt, spherePointFor } from '../../ui/pointer/sphere-picker';
-import { axisLabels, createStage } from '../../ui/scene/stage';
+import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number, type Field } from '../../ui/demo/url-state';
 import { mountDemo, type DemoScope, type DemoView } from '../../ui/demo/runtime';
@@ -148,8 +148,7 @@ function setupExercise(demo: DemoScope<typeof STATE.schema>): DemoView {
           },
         }),
         (gl, { renderer, meshes }, _frame: FrameInfo, viewProjection: mat4) => {
-          gl.clearColor(0.97, 0.965, 0.95, 1);
-          gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+          clearStage(gl);
           renderer.begin(viewProjection, { ambient: 0.6 });
           renderer.draw(meshes.axes);
           renderer.begin(viewProjection);

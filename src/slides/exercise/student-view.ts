@@ -22,6 +22,7 @@ import {
   type BuildResult,
   type StudentProgram,
 } from './grader';
+import { clearStage } from '../../ui/scene/stage';
 
 /** A loss this soon after a shader went live is taken to be that shader's doing. */
 const BLAME_MS = 4000;
@@ -190,8 +191,7 @@ export class StudentView {
   }
 
   private draw(gl: WebGL2RenderingContext): void {
-    gl.clearColor(0.97, 0.965, 0.95, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    clearStage(gl);
     const meshes = this.meshes;
     if (!meshes || !this.siteRenderer) return;
     const scene = this.scene();

@@ -9,18 +9,16 @@ import 'katex/dist/katex.min.css';
 import { quat, type ReadonlyQuat } from 'gl-matrix';
 import { conjugate, hamilton, inverse, quatLength } from '../../math/quat';
 import { seededRandom } from '../../math/random';
-import { bindUrlState } from '../../ui/demo/demo-state';
 import { h } from '../../ui/shell/dom';
 import { formatNumber } from '../../ui/format/format';
-import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { heading, legend } from '../../ui/shell/localized';
 import { createModelStage } from '../../ui/scene/model-stage';
-import { onPreferencesChange } from '../../ui/shell/preferences';
 import { formatQuaternion, formatVector } from '../../ui/format/quaternion-text';
-import { mountSlide } from '../../ui/shell/shell';
+import { mountDemo } from '../../ui/demo/runtime';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { defineState, integer, number, quaternion, type QuatTuple } from '../../ui/demo/url-state';
 import { NumberFields } from '../../ui/widgets/number-fields';
-import { QuaternionFields } from '../../ui/widgets/quaternion-fields';
+import { quaternionFieldset } from '../../ui/widgets/quaternion-fields';
 
 const LIMIT = 100;
 const FIRST_SEED = 1843;
@@ -79,9 +77,8 @@ function agree(sides: Check['sides']): { same: boolean; difference: number } {
   return { same: difference <= 1e-12 * size, difference };
 }
 
-mountSlide((context) => {
-  const url = bindUrlState(STATE, context);
-  const values = url.values;
+mountDemo(STATE, (demo) => {
+  const { context, values } = demo;
 
   // ——— The checks, from the state ———
   let checks: Check[] = [];
@@ -223,34 +220,22 @@ mountSlide((context) => {
       },
     ];
   };
-  update();
 
-  const models = createModelStage(
-    context.stage,
-    {
-      pt: 'Dois aviões: à esquerda girado por pq, à direita por qp (normalizados). Em geral não ficam iguais.',
-      en: 'Two airplanes: on the left turned by pq, on the right by qp (normalized). In general they differ.',
-    },
-    [
-      { mesh: 'airplane', rotation: () => pq, label: () => 'pq' },
-      { mesh: 'airplane', rotation: () => qp, label: () => 'qp' },
-    ],
+  demo.view(
+    createModelStage(
+      context.stage,
+      {
+        pt: 'Dois aviões: à esquerda girado por pq, à direita por qp (normalizados). Em geral não ficam iguais.',
+        en: 'Two airplanes: on the left turned by pq, on the right by qp (normalized). In general they differ.',
+      },
+      [
+        { mesh: 'airplane', rotation: () => pq, label: () => 'pq' },
+        { mesh: 'airplane', rotation: () => qp, label: () => 'qp' },
+      ],
+    ),
   );
 
   // ——— Controls ———
-  const editors = (['p', 'q', 'r'] as const).map((name) => {
-    const fields: QuaternionFields = new QuaternionFields(
-      name,
-      () => {
-        const typed = fields.read();
-        if (!typed) return;
-        values[name] = typed;
-        changed(false);
-      },
-      LIMIT,
-    );
-    return { name, fields };
-  });
   const alpha = new NumberFields(['α'], 'angle-field', () => {
     const typed = alpha.read();
     if (!typed) return;
@@ -266,15 +251,15 @@ mountSlide((context) => {
       return;
     }
     alpha.fail(null);
-    values.s = value;
-    changed(false);
+    demo.set({ s: value });
   });
+  demo.own(alpha);
   const roll = h('button', { type: 'button' });
   const seedText = h('span', { className: 'seed-text' });
-  roll.addEventListener('click', () => {
-    values.seed = (values.seed + 1) % 2 ** 31;
-    [values.p, values.q, values.r] = rollTriple(values.seed);
-    changed(true);
+  demo.listen(roll, 'click', () => {
+    const seed = (values.seed + 1) % 2 ** 31;
+    const [p, q, r] = rollTriple(seed);
+    demo.set({ seed, p, q, r });
   });
 
   // ——— Readouts ———
@@ -293,16 +278,9 @@ mountSlide((context) => {
     rows,
   );
 
-  function changed(force: boolean): void {
+  function render(): void {
     update();
-    url.save();
-    render(force);
-    models.refresh();
-  }
-
-  function render(force = true): void {
-    for (const { name, fields } of editors) fields.write(values[name], 3, force);
-    alpha.write([values.s], 3, force);
+    alpha.write([values.s], 3);
     roll.textContent = t({ pt: 'Sortear outros p, q, r', en: 'Roll new p, q, r' });
     seedText.textContent = t({ pt: 'semente {seed}', en: 'seed {seed}' }, { seed: values.seed });
     const headers = table.querySelectorAll('thead th');
@@ -391,19 +369,17 @@ mountSlide((context) => {
   }
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Três quatérnios (escalar primeiro)', en: 'Three quaternions (scalar first)' }),
-      ...editors.map((e) => e.fields.element),
-      paragraph(
-        {
-          pt: 'Cada um é x₀ + x₁i + x₂j + x₃k, na ordem da aula.',
-          en: 'Each is x₀ + x₁i + x₂j + x₃k, in the lecture’s order.',
-        },
-        'readout-caption',
-      ),
-    ),
+    quaternionFieldset(demo, ['p', 'q', 'r'], {
+      limit: LIMIT,
+      legend: {
+        pt: 'Três quatérnios (escalar primeiro)',
+        en: 'Three quaternions (scalar first)',
+      },
+      caption: {
+        pt: 'Cada um é x₀ + x₁i + x₂j + x₃k, na ordem da aula.',
+        en: 'Each is x₀ + x₁i + x₂j + x₃k, in the lecture’s order.',
+      },
+    }),
     h('fieldset', {}, legend({ pt: 'Um escalar real', en: 'A real scalar' }), alpha.element),
     h('div', { className: 'button-row' }, roll, seedText),
   );
@@ -416,12 +392,5 @@ mountSlide((context) => {
       table,
     ),
   );
-  onPreferencesChange(() => render(false));
-  render();
-
-  return {
-    dispose() {
-      models.dispose();
-    },
-  };
+  return { render };
 });

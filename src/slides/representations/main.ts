@@ -5,9 +5,10 @@
  */
 import 'katex/dist/katex.min.css';
 import type { quat } from 'gl-matrix';
-import { createGpuMesh, type GpuMesh } from '../../gl/buffers';
+import { createGpuMesh } from '../../gl/buffers';
 import { createAirplane, createAxes } from '../../gl/geometry';
 import { MeshRenderer } from '../../gl/renderer';
+import { withResources } from '../../gl/resources';
 import {
   axisAngleFromQuat,
   canonical,
@@ -29,14 +30,13 @@ import {
   gimbalLockDistance,
   quatFromEuler,
 } from '../../math/euler';
-import { bindUrlState } from '../../ui/demo/demo-state';
 import { h, uid } from '../../ui/shell/dom';
 import { formatAngle, formatNumber, radiansToUnits, unitsToRadians } from '../../ui/format/format';
 import { heading } from '../../ui/shell/localized';
-import { getUnits, onPreferencesChange } from '../../ui/shell/preferences';
+import { getUnits } from '../../ui/shell/preferences';
 import { parseRotationText } from '../../ui/format/paste-parse';
-import { mountSlide } from '../../ui/shell/shell';
-import { axisLabels, createStage } from '../../ui/scene/stage';
+import { mountDemo } from '../../ui/demo/runtime';
+import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { choice, defineState, quaternion } from '../../ui/demo/url-state';
 import { Choice, conventionChoice } from '../../ui/widgets/controls';
@@ -44,6 +44,11 @@ import { NumberFields } from '../../ui/widgets/number-fields';
 import { MatrixReadout } from '../../ui/widgets/readouts';
 
 type QuatOrder = 'wxyz' | 'xyzw';
+/** A message for one editor's fields. */
+interface Note {
+  readonly fields: NumberFields;
+  readonly message: Bilingual;
+}
 
 const STATE = defineState({
   q: quaternion({ default: [0.1830127, 0.3415064, 0.1830127, 0.9034532] }),
@@ -51,64 +56,57 @@ const STATE = defineState({
   order: choice(['wxyz', 'xyzw'] as const, 'wxyz'),
 });
 
-mountSlide((context) => {
-  const url = bindUrlState(STATE, context);
-  const values = url.values;
-  const orientation: quat = canonical(
-    new Float64Array(4),
-    normalizeQuat(new Float64Array(4), values.q),
-  );
+mountDemo(STATE, (demo) => {
+  const { context, values } = demo;
+  /**
+   * The orientation at full precision (the address keeps q to 6 decimals): an editor's commit
+   * sets it, a q from elsewhere (a link, setState) replaces it.
+   */
+  const orientation: quat = new Float64Array(4);
+  /**
+   * The last commit, until the render it asked for: where the focus was (a field committed with
+   * Enter is rewritten too if it keeps the focus), and a note shown once the views are written.
+   */
+  let committed: { focused: Element | null; note?: Note } | null = null;
 
-  let renderer: MeshRenderer | undefined;
-  let plane: GpuMesh | undefined;
-  let axes: GpuMesh | undefined;
-  const stage = createStage(
-    context.stage,
-    {
-      pt: 'Um avião na orientação descrita pelos campos ao lado.',
-      en: 'An airplane in the orientation the fields describe.',
-    },
-    {
-      setup(gl) {
-        renderer = new MeshRenderer(gl);
-        plane = createGpuMesh(gl, createAirplane());
-        axes = createGpuMesh(gl, createAxes(1.6));
+  const stage = demo.view(
+    createStage(
+      context.stage,
+      {
+        pt: 'Um avião na orientação descrita pelos campos ao lado.',
+        en: 'An airplane in the orientation the fields describe.',
       },
-      draw(gl, _frame, viewProjection) {
-        gl.clearColor(0.97, 0.965, 0.95, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-        if (!renderer || !plane || !axes) return;
-        renderer.begin(viewProjection);
-        renderer.draw(axes);
-        renderer.draw(plane, orientation, [0, 0, 0], 1.1);
+      withResources(
+        (gl) => ({
+          renderer: new MeshRenderer(gl),
+          plane: createGpuMesh(gl, createAirplane()),
+          axes: createGpuMesh(gl, createAxes(1.6)),
+        }),
+        (gl, { renderer, plane, axes }, _frame, viewProjection) => {
+          clearStage(gl);
+          renderer.begin(viewProjection);
+          renderer.draw(axes);
+          renderer.draw(plane, orientation, [0, 0, 0], 1.1);
+        },
+      ),
+      {
+        azimuth: (-50 * Math.PI) / 180,
+        elevation: (22 * Math.PI) / 180,
+        distance: 7,
+        target: [0, 0, 0],
       },
-      teardown() {
-        renderer?.dispose();
-        plane?.dispose();
-        axes?.dispose();
-      },
-    },
-    {
-      azimuth: (-50 * Math.PI) / 180,
-      elevation: (22 * Math.PI) / 180,
-      distance: 7,
-      target: [0, 0, 0],
-    },
+    ),
   );
 
   stage?.setLabels(axisLabels(1.6));
 
   // Euler angles.
-  const sequence = conventionChoice(values.seq, (seq) => {
-    values.seq = seq;
-    url.save();
-    render();
-  });
+  const sequence = demo.control('seq', (seq, input) => conventionChoice(seq, input));
   const euler = new NumberFields(['α', 'β', 'γ'], 'euler-fields', () => {
     const read = euler.readAngles();
     if (!read) return;
     quatFromEuler(orientation, read, values.seq);
-    commit(euler);
+    commit();
   });
   const lockNote = h('p', { className: 'lock-note', role: 'status' });
   const rotationVector = h('p', { className: 'readout-line' });
@@ -128,7 +126,7 @@ mountSlide((context) => {
       return;
     }
     quatFromAxisAngle(orientation, a, theta[0] as number);
-    commit(axis);
+    commit();
   }
 
   // Matrix.
@@ -156,43 +154,43 @@ mountSlide((context) => {
         return;
       }
       quatFromMat3(orientation, reorthonormalize(m, m));
-      commit(matrix);
+      commit();
     },
   );
   let pendingMatrix: Float64Array | null = null;
   const nearest = h('button', { type: 'button', className: 'nearest', hidden: true });
-  nearest.addEventListener('click', () => {
+  demo.listen(nearest, 'click', () => {
     if (!pendingMatrix) return;
     quatFromMat3(orientation, reorthonormalize(new Float64Array(9), pendingMatrix));
-    commit(null);
+    commit();
   });
-  const matrixChecks = new MatrixReadout(3, { showEntries: false });
+  const matrixChecks = demo.own(new MatrixReadout(3, { showEntries: false }));
 
   // Quaternion, in either order.
-  const quaternionOrder = new Choice<QuatOrder>(
-    { pt: 'Ordem das componentes', en: 'Component order' },
-    [
-      {
-        value: 'wxyz',
-        label: {
-          pt: 'q0, q1, q2, q3 (escalar primeiro, como na aula)',
-          en: 'q0, q1, q2, q3 (scalar first, as in the lecture)',
-        },
-      },
-      {
-        value: 'xyzw',
-        label: {
-          pt: 'x, y, z, w (escalar por último, gl-matrix e GLSL)',
-          en: 'x, y, z, w (scalar last, gl-matrix and GLSL)',
-        },
-      },
-    ],
-    values.order,
-    (order) => {
-      values.order = order;
-      url.save();
-      render();
-    },
+  const quaternionOrder = demo.control(
+    'order',
+    (order, input) =>
+      new Choice<QuatOrder>(
+        { pt: 'Ordem das componentes', en: 'Component order' },
+        [
+          {
+            value: 'wxyz',
+            label: {
+              pt: 'q0, q1, q2, q3 (escalar primeiro, como na aula)',
+              en: 'q0, q1, q2, q3 (scalar first, as in the lecture)',
+            },
+          },
+          {
+            value: 'xyzw',
+            label: {
+              pt: 'x, y, z, w (escalar por último, gl-matrix e GLSL)',
+              en: 'x, y, z, w (scalar last, gl-matrix and GLSL)',
+            },
+          },
+        ],
+        order,
+        input,
+      ),
   );
   const quaternionFields = new NumberFields(['', '', '', ''], 'quaternion-fields', () => {
     const read = quaternionFields.read();
@@ -213,14 +211,21 @@ mountSlide((context) => {
       return;
     }
     normalizeQuat(orientation, q);
-    commit(quaternionFields);
-    if (Math.abs(length - 1) > 1e-9) {
-      quaternionFields.fail({
-        pt: `|q| era ${formatNumber(length, 4, 'pt')}; foi normalizado para 1.`,
-        en: `|q| was ${formatNumber(length, 4, 'en')}; it was normalized to 1.`,
-      });
-    }
+    commit(
+      Math.abs(length - 1) > 1e-9
+        ? {
+            fields: quaternionFields,
+            message: {
+              pt: `|q| era ${formatNumber(length, 4, 'pt')}; foi normalizado para 1.`,
+              en: `|q| was ${formatNumber(length, 4, 'en')}; it was normalized to 1.`,
+            },
+          }
+        : undefined,
+    );
   });
+
+  const editors = [euler, axis, angle, matrix, quaternionFields];
+  for (const fields of editors) demo.own(fields);
 
   // Paste box.
   const pasteId = uid('paste');
@@ -233,7 +238,7 @@ mountSlide((context) => {
   const pasteButton = h('button', { type: 'button' });
   const pasteResult = h('p', { className: 'paste-result', role: 'status' });
   let pasteMessage: Bilingual | null = null;
-  pasteButton.addEventListener('click', () => {
+  demo.listen(pasteButton, 'click', () => {
     const result = parseRotationText(paste.value);
     switch (result.kind) {
       case 'error':
@@ -251,7 +256,7 @@ mountSlide((context) => {
             pt: 'Li 3 números: um vetor de rotação θ a, em radianos.',
             en: 'Read 3 numbers: a rotation vector θ a, in radians.',
           };
-          commit(null);
+          commit();
           break;
         }
         // In the units and convention the text names ("ZYX(90°; −30°; 45°)"), else the page's.
@@ -266,7 +271,7 @@ mountSlide((context) => {
           pt: `Li 3 números: ângulos de Euler na convenção ${seq}${result.sequence ? ' (a do texto)' : ''}, em ${units === 'deg' ? 'graus' : 'radianos'}.`,
           en: `Read 3 numbers: Euler angles in the ${seq} convention${result.sequence ? ' (the text’s)' : ''}, in ${units === 'deg' ? 'degrees' : 'radians'}.`,
         };
-        commit(null);
+        commit();
         break;
       }
       case 'axis-angle': {
@@ -284,7 +289,7 @@ mountSlide((context) => {
           pt: `Li 4 números: um ângulo (em ${result.units === 'deg' ? 'graus' : 'radianos'}) e um eixo.`,
           en: `Read 4 numbers: an angle (in ${result.units === 'deg' ? 'degrees' : 'radians'}) and an axis.`,
         };
-        commit(null);
+        commit();
         break;
       }
       case 'quaternion': {
@@ -308,7 +313,7 @@ mountSlide((context) => {
           pt: `Li 4 números: um quatérnio na ordem ${order === 'wxyz' ? 'q0, q1, q2, q3 (escalar primeiro)' : 'x, y, z, w (escalar por último)'}${result.order === 'ambiguous' ? (typed ? ', a ordem do gl-matrix' : ', a ordem escolhida acima') : ''}.`,
           en: `Read 4 numbers: a quaternion in the order ${order === 'wxyz' ? 'q0, q1, q2, q3 (scalar first)' : 'x, y, z, w (scalar last)'}${result.order === 'ambiguous' ? (typed ? ', gl-matrix’s order' : ', the order chosen above') : ''}.`,
         };
-        commit(null);
+        commit();
         break;
       }
       case 'matrix3':
@@ -330,7 +335,7 @@ mountSlide((context) => {
           pt: `Li ${result.kind === 'matrix3' ? '9 números: uma matriz 3×3' : '16 números: uma matriz 4×4, da qual usei o bloco 3×3 de rotação'}${fixed ? '; ela não era uma rotação, então usei a rotação mais próxima' : ''}.${extra.pt}`,
           en: `Read ${result.kind === 'matrix3' ? '9 numbers: a 3×3 matrix' : '16 numbers: a 4×4 matrix, of which I used the 3×3 rotation block'}${fixed ? '; it was not a rotation, so I used the nearest rotation' : ''}.${extra.en}`,
         };
-        commit(null);
+        commit();
         break;
       }
     }
@@ -342,24 +347,18 @@ mountSlide((context) => {
   }
 
   /** A new orientation from one editor: every other view follows. */
-  function commit(source: NumberFields | null): void {
+  function commit(note?: Note): void {
     canonical(orientation, normalizeQuat(orientation, orientation));
-    for (const fields of [euler, axis, angle, matrix, quaternionFields]) fields.fail(null);
+    for (const fields of editors) fields.fail(null);
     nearest.hidden = true;
     pendingMatrix = null;
-    values.q = [
-      orientation[0] as number,
-      orientation[1] as number,
-      orientation[2] as number,
-      orientation[3] as number,
-    ];
-    url.save();
-    render(source !== null);
-    stage?.requestRender();
+    committed = { focused: document.activeElement, note };
+    const [x = 0, y = 0, z = 0, w = 1] = orientation;
+    demo.set({ q: [x, y, z, w] });
   }
 
   /** Writes every view of the orientation; `force` rewrites the field just typed in as well. */
-  function render(force = false): void {
+  function renderViews(force: boolean): void {
     const degrees = getUnits() === 'deg';
     const angles = eulerFromQuat(new Float64Array(3), orientation, values.seq);
     // Each angle says which axis it turns about, in this convention: "α · Z" for ZYX.
@@ -410,7 +409,10 @@ mountSlide((context) => {
     const names = values.order === 'wxyz' ? ['q0', 'q1', 'q2', 'q3'] : ['x', 'y', 'z', 'w'];
     quaternionFields.setLabels(names);
     quaternionFields.write(shown, 4, force);
-    nearest.textContent = t({ pt: 'Usar a rotação mais próxima', en: 'Use the nearest rotation' });
+    nearest.textContent = t({
+      pt: 'Usar a rotação mais próxima',
+      en: 'Use the nearest rotation',
+    });
     renderPaste();
     context.announce(
       t(
@@ -436,24 +438,7 @@ mountSlide((context) => {
       ...children.filter((c): c is Node => c !== null),
     );
   const angleUnitsNote = h('p', { className: 'units-note' });
-  const renderUnitsNote = () =>
-    (angleUnitsNote.textContent = t(
-      { pt: 'Ângulos em {units}.', en: 'Angles in {units}.' },
-      { units: getUnits() === 'deg' ? t('degrees') : t('radians') },
-    ));
-  renderUnitsNote();
   const pasteLabel = h('label', { for: pasteId });
-  const renderPasteLabel = () =>
-    (pasteLabel.textContent = t({
-      pt: 'Colar números (3 ângulos de Euler, 4 de um quatérnio, 9 de uma matriz 3×3 ou 16 de uma 4×4):',
-      en: 'Paste numbers (3 Euler angles, 4 quaternion components, 9 of a 3×3 matrix or 16 of a 4×4):',
-    }));
-  renderPasteLabel();
-  const unsubscribe = onPreferencesChange(() => {
-    renderUnitsNote();
-    renderPasteLabel();
-    render();
-  });
 
   context.controls.append(
     section(
@@ -479,15 +464,23 @@ mountSlide((context) => {
     ),
     h('div', { className: 'paste' }, pasteLabel, paste, pasteButton, pasteResult),
   );
-  render();
 
   return {
-    dispose() {
-      unsubscribe();
-      stage?.dispose();
-      sequence.dispose();
-      quaternionOrder.dispose();
-      matrixChecks.dispose();
+    render({ changed }) {
+      if (!committed && changed.has('q'))
+        canonical(orientation, normalizeQuat(orientation, values.q));
+      const last = committed;
+      committed = null;
+      angleUnitsNote.textContent = t(
+        { pt: 'Ângulos em {units}.', en: 'Angles in {units}.' },
+        { units: getUnits() === 'deg' ? t('degrees') : t('radians') },
+      );
+      pasteLabel.textContent = t({
+        pt: 'Colar números (3 ângulos de Euler, 4 de um quatérnio, 9 de uma matriz 3×3 ou 16 de uma 4×4):',
+        en: 'Paste numbers (3 Euler angles, 4 quaternion components, 9 of a 3×3 matrix or 16 of a 4×4):',
+      });
+      renderViews(last !== null && document.activeElement === last.focused);
+      last?.note?.fields.fail(last.note.message);
     },
   };
 });
