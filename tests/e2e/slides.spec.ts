@@ -3,17 +3,24 @@
  * swipes, speaks both languages, embeds, keeps its state in the URL, survives bad URLs, and passes
  * axe-core.
  */
-import { expect, test, type Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import { slides } from '../../src/slides/manifest';
 import { reportCspViolations, watchConsole } from './console';
 import { distinctColours } from './pixels';
 import { accessibilityViolations } from './a11y';
+import { newVisit, test } from './visit';
 
 const path = (slug: string, query = '') => `./slides/${slug}/${query}`;
 
+/** Pages whose CSP violations already reach the console (the init script is added once a page). */
+const reportingCsp = new WeakSet<Page>();
+
 async function openSlide(page: Page, slug: string, query = ''): Promise<string[]> {
   const problems = watchConsole(page);
-  await reportCspViolations(page);
+  if (!reportingCsp.has(page)) {
+    reportingCsp.add(page);
+    await reportCspViolations(page);
+  }
   await page.goto(path(slug, query));
   await expect(page.locator('.stage-canvas')).toBeVisible();
   return problems;
@@ -40,154 +47,189 @@ const portugueseLeft = (page: Page) =>
     return left;
   });
 
+/** The checks of a slide's walk. */
+const CHECKS = 9;
+
 for (const [index, slide] of slides.entries()) {
   test.describe(`slide ${index + 1}: ${slide.slug}`, () => {
-    test('renders its title, text and a drawn canvas, with no console error or warning', async ({
+    // One walk per slide: each check starts from a new visit (no permission, storage emptied, the
+    // page loaded again) as its own test would, without paying a new test, context and cold cache
+    // for each. A failure names the check (the step) that failed.
+    test('renders, navigates, speaks both languages, embeds, keeps its state in the URL, survives bad URLs, presents and passes axe-core', async ({
       page,
+      context,
     }) => {
-      const problems = await openSlide(page, slide.slug);
-      await expect(page.locator('h1 [data-lang="pt"]')).toHaveText(slide.title.pt);
-      await expect(page.locator('.slide-text [data-lang="pt"]')).toBeVisible();
-      await expect(page.locator('.slide-text [data-lang="en"]')).toBeHidden();
-      await expect(page.locator('.slide-text .katex').first()).toBeVisible();
-      await expect
-        .poll(() => distinctColours(page, page.locator('.stage-canvas')))
-        .toBeGreaterThan(12);
-      await expect(page.locator('body')).not.toContainText('NaN');
-      expect(problems).toEqual([]);
-    });
-
-    test('goes to the next and previous slide with the keys, but not from a field', async ({
-      page,
-    }) => {
-      await openSlide(page, slide.slug);
-      const next = slides[index + 1];
-      const previous = slides[index - 1];
-      // A key typed into a field is the field's.
-      await page.locator('.demo-controls input[type="text"]').first().press('ArrowRight');
-      expect(new URL(page.url()).pathname).toContain(`/slides/${slide.slug}/`);
-      if (next) {
-        await page.locator('h1').click();
-        await page.keyboard.press('ArrowRight');
-        await page.waitForURL(`**/slides/${next.slug}/**`);
-        await page.keyboard.press('PageUp');
-        await page.waitForURL(`**/slides/${slide.slug}/**`);
-      }
-      if (previous) {
-        await page.locator('h1').click();
-        await page.keyboard.press('PageUp');
-        await page.waitForURL(`**/slides/${previous.slug}/**`);
-      }
-    });
-
-    test('a swipe goes to the neighbouring slide', async ({ page }) => {
-      await openSlide(page, slide.slug);
-      const target = slides[index + 1] ?? slides[index - 1];
-      if (!target) return;
-      const direction = slides[index + 1] ? -1 : 1;
-      await page.evaluate((dx) => {
-        const at = (type: string, x: number) =>
-          document.querySelector('.slide-text')?.dispatchEvent(
-            new PointerEvent(type, {
-              bubbles: true,
-              pointerType: 'touch',
-              clientX: x,
-              clientY: 300,
-            }),
-          );
-        at('pointerdown', 400);
-        at('pointerup', 400 + dx * 200);
-      }, direction);
-      await page.waitForURL(`**/slides/${target.slug}/**`);
-    });
-
-    test('speaks English with ?lang=en, and the switch is remembered', async ({ page }) => {
-      await openSlide(page, slide.slug, '?lang=en');
-      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
-      await expect(page.locator('h1 [data-lang="en"]')).toHaveText(slide.title.en);
-      await expect(page.locator('h1 [data-lang="pt"]')).toBeHidden();
-      await expect(page).toHaveTitle(new RegExp(`^${slide.title.en}`));
-      await expect(page.locator('.demo-controls')).not.toContainText(/[ãõçê]/);
-      // A plain link to another slide keeps the language a link asked for.
-      await page.locator('.slide-nav a').first().click();
-      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
-      await page.goBack();
-      await page.getByRole('button', { name: 'PT', exact: true }).click();
-      await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
-      await page.goto(path(slide.slug));
-      await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
-      // Switched while the demo runs, every line it wrote follows.
-      await page.getByRole('button', { name: 'EN', exact: true }).click();
-      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
-      await expect.poll(() => portugueseLeft(page)).toEqual([]);
-      await page.goto(path(slide.slug));
-      await expect(page.locator('html')).toHaveAttribute('lang', 'en');
-    });
-
-    test('?embed=1 shows the demo alone', async ({ page }) => {
-      await openSlide(page, slide.slug, '?embed=1');
-      for (const hidden of ['.slide-header', '.slide-text', '.slide-nav', '.slide-footer', 'h1']) {
-        await expect(page.locator(hidden)).toBeHidden();
-      }
-      await expect(page.locator('.demo-controls')).toBeVisible();
-      await expect(page.locator('.open-lesson')).toBeVisible();
-      await expect
-        .poll(() => distinctColours(page, page.locator('.stage-canvas')))
-        .toBeGreaterThan(12);
-    });
-
-    test('a copied link reopens to the same readout', async ({ page, context }) => {
-      await context.grantPermissions(['clipboard-read', 'clipboard-write']);
-      await openSlide(page, slide.slug);
-      const field = page.locator('.demo-controls input[type="text"]').first();
-      await field.fill('12,5');
-      await field.press('Enter');
-      await expect.poll(() => new URL(page.url()).search).not.toBe('');
-      const readout = await page.locator('.demo-side').innerText();
-      await page.getByRole('button', { name: 'Copiar link' }).click();
-      await expect(page.locator('.action-status')).toHaveText('Link copiado');
-      const copied = await page.evaluate(() => navigator.clipboard.readText());
-      const other = await context.newPage();
-      await other.goto(copied);
-      await expect(other.locator('.stage-canvas')).toBeVisible();
-      await expect.poll(() => other.locator('.demo-side').innerText()).toBe(readout);
-    });
-
-    test('malformed URL values show a notice and a sane state', async ({ page }) => {
-      const problems = await openSlide(
-        page,
-        slide.slug,
-        '?zzz=1&j1=abc&q=0,0,0,0&seq=QQQ&el=1e999&frames=maybe',
+      // Each check keeps the time it had as a test of its own.
+      const perCheck = test.info().project.timeout;
+      test.setTimeout(CHECKS * perCheck);
+      let visited = false;
+      /** A check of the walk, from a new visit's start (the test's page is one at first). */
+      const check = (name: string, body: () => Promise<void>) =>
+        test.step(
+          name,
+          async () => {
+            if (visited) await newVisit(page);
+            visited = true;
+            await body();
+          },
+          { timeout: perCheck },
+        );
+      await check(
+        'renders its title, text and a drawn canvas, with no console error or warning',
+        async () => {
+          const problems = await openSlide(page, slide.slug);
+          await expect(page.locator('h1 [data-lang="pt"]')).toHaveText(slide.title.pt);
+          await expect(page.locator('.slide-text [data-lang="pt"]')).toBeVisible();
+          await expect(page.locator('.slide-text [data-lang="en"]')).toBeHidden();
+          await expect(page.locator('.slide-text .katex').first()).toBeVisible();
+          await expect
+            .poll(() => distinctColours(page, page.locator('.stage-canvas')))
+            .toBeGreaterThan(12);
+          await expect(page.locator('body')).not.toContainText('NaN');
+          expect(problems).toEqual([]);
+        },
       );
-      await expect(page.locator('.url-notice')).toBeVisible();
-      await expect(page.locator('.url-notice li').first()).toBeVisible();
-      await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined/);
-      await expect
-        .poll(() => distinctColours(page, page.locator('.stage-canvas')))
-        .toBeGreaterThan(12);
-      expect(problems).toEqual([]);
-    });
 
-    test('present mode: f fills the screen with the slide, Esc leaves', async ({ page }) => {
-      await openSlide(page, slide.slug);
-      await page.locator('h1').click();
-      await page.keyboard.press('f');
-      await expect(page.locator('html')).toHaveClass(/presenting/);
-      await expect(page.locator('.slide-text')).toBeHidden();
-      await page.keyboard.press('Escape');
-      await expect(page.locator('html')).not.toHaveClass(/presenting/);
-      // A visible way out too (tablets have no Esc key).
-      await page.keyboard.press('f');
-      await expect(page.locator('html')).toHaveClass(/presenting/);
-      await page.getByRole('button', { name: 'Sair da apresentação (Esc)' }).click();
-      await expect(page.locator('html')).not.toHaveClass(/presenting/);
-    });
+      await check(
+        'goes to the next and previous slide with the keys, but not from a field',
+        async () => {
+          await openSlide(page, slide.slug);
+          const next = slides[index + 1];
+          const previous = slides[index - 1];
+          // A key typed into a field is the field's.
+          await page.locator('.demo-controls input[type="text"]').first().press('ArrowRight');
+          expect(new URL(page.url()).pathname).toContain(`/slides/${slide.slug}/`);
+          if (next) {
+            await page.locator('h1').click();
+            await page.keyboard.press('ArrowRight');
+            await page.waitForURL(`**/slides/${next.slug}/**`);
+            await page.keyboard.press('PageUp');
+            await page.waitForURL(`**/slides/${slide.slug}/**`);
+          }
+          if (previous) {
+            await page.locator('h1').click();
+            await page.keyboard.press('PageUp');
+            await page.waitForURL(`**/slides/${previous.slug}/**`);
+          }
+        },
+      );
 
-    test('has no accessibility violations (axe-core), in both languages', async ({ page }) => {
-      for (const lang of ['pt', 'en']) {
-        await openSlide(page, slide.slug, `?lang=${lang}`);
-        expect(await accessibilityViolations(page)).toEqual([]);
-      }
+      await check('a swipe goes to the neighbouring slide', async () => {
+        await openSlide(page, slide.slug);
+        const target = slides[index + 1] ?? slides[index - 1];
+        if (!target) return;
+        const direction = slides[index + 1] ? -1 : 1;
+        await page.evaluate((dx) => {
+          const at = (type: string, x: number) =>
+            document.querySelector('.slide-text')?.dispatchEvent(
+              new PointerEvent(type, {
+                bubbles: true,
+                pointerType: 'touch',
+                clientX: x,
+                clientY: 300,
+              }),
+            );
+          at('pointerdown', 400);
+          at('pointerup', 400 + dx * 200);
+        }, direction);
+        await page.waitForURL(`**/slides/${target.slug}/**`);
+      });
+
+      await check('speaks English with ?lang=en, and the switch is remembered', async () => {
+        await openSlide(page, slide.slug, '?lang=en');
+        await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+        await expect(page.locator('h1 [data-lang="en"]')).toHaveText(slide.title.en);
+        await expect(page.locator('h1 [data-lang="pt"]')).toBeHidden();
+        await expect(page).toHaveTitle(new RegExp(`^${slide.title.en}`));
+        await expect(page.locator('.demo-controls')).not.toContainText(/[ãõçê]/);
+        // A plain link to another slide keeps the language a link asked for.
+        await page.locator('.slide-nav a').first().click();
+        await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+        await page.goBack();
+        await page.getByRole('button', { name: 'PT', exact: true }).click();
+        await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
+        await page.goto(path(slide.slug));
+        await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
+        // Switched while the demo runs, every line it wrote follows.
+        await page.getByRole('button', { name: 'EN', exact: true }).click();
+        await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+        await expect.poll(() => portugueseLeft(page)).toEqual([]);
+        await page.goto(path(slide.slug));
+        await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+      });
+
+      await check('?embed=1 shows the demo alone', async () => {
+        await openSlide(page, slide.slug, '?embed=1');
+        for (const hidden of [
+          '.slide-header',
+          '.slide-text',
+          '.slide-nav',
+          '.slide-footer',
+          'h1',
+        ]) {
+          await expect(page.locator(hidden)).toBeHidden();
+        }
+        await expect(page.locator('.demo-controls')).toBeVisible();
+        await expect(page.locator('.open-lesson')).toBeVisible();
+        await expect
+          .poll(() => distinctColours(page, page.locator('.stage-canvas')))
+          .toBeGreaterThan(12);
+      });
+
+      await check('a copied link reopens to the same readout', async () => {
+        await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+        await openSlide(page, slide.slug);
+        const field = page.locator('.demo-controls input[type="text"]').first();
+        await field.fill('12,5');
+        await field.press('Enter');
+        await expect.poll(() => new URL(page.url()).search).not.toBe('');
+        const readout = await page.locator('.demo-side').innerText();
+        await page.getByRole('button', { name: 'Copiar link' }).click();
+        await expect(page.locator('.action-status')).toHaveText('Link copiado');
+        const copied = await page.evaluate(() => navigator.clipboard.readText());
+        const other = await context.newPage();
+        await other.goto(copied);
+        await expect(other.locator('.stage-canvas')).toBeVisible();
+        await expect.poll(() => other.locator('.demo-side').innerText()).toBe(readout);
+        await other.close();
+      });
+
+      await check('malformed URL values show a notice and a sane state', async () => {
+        const problems = await openSlide(
+          page,
+          slide.slug,
+          '?zzz=1&j1=abc&q=0,0,0,0&seq=QQQ&el=1e999&frames=maybe',
+        );
+        await expect(page.locator('.url-notice')).toBeVisible();
+        await expect(page.locator('.url-notice li').first()).toBeVisible();
+        await expect(page.locator('body')).not.toContainText(/NaN|Infinity|undefined/);
+        await expect
+          .poll(() => distinctColours(page, page.locator('.stage-canvas')))
+          .toBeGreaterThan(12);
+        expect(problems).toEqual([]);
+      });
+
+      await check('present mode: f fills the screen with the slide, Esc leaves', async () => {
+        await openSlide(page, slide.slug);
+        await page.locator('h1').click();
+        await page.keyboard.press('f');
+        await expect(page.locator('html')).toHaveClass(/presenting/);
+        await expect(page.locator('.slide-text')).toBeHidden();
+        await page.keyboard.press('Escape');
+        await expect(page.locator('html')).not.toHaveClass(/presenting/);
+        // A visible way out too (tablets have no Esc key).
+        await page.keyboard.press('f');
+        await expect(page.locator('html')).toHaveClass(/presenting/);
+        await page.getByRole('button', { name: 'Sair da apresentação (Esc)' }).click();
+        await expect(page.locator('html')).not.toHaveClass(/presenting/);
+      });
+
+      await check('has no accessibility violations (axe-core), in both languages', async () => {
+        for (const lang of ['pt', 'en']) {
+          await openSlide(page, slide.slug, `?lang=${lang}`);
+          expect(await accessibilityViolations(page)).toEqual([]);
+        }
+      });
     });
   });
 }
