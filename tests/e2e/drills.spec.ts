@@ -4,11 +4,12 @@
  * the layout at phone width and in present mode on a projector. Each drill states what a student
  * must still see; a failure names the page and the query, element or context at fault.
  */
-import { expect, test, type Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import { slides } from '../../src/slides/manifest';
 import { reportCspViolations, watchConsole } from './console';
 import { malformedQueries, type SchemaKeys } from './malformed-queries';
 import { distinctColours } from './pixels';
+import { test } from './visit';
 
 const PAGES = [
   ...slides.map((slide) => ({ name: slide.slug, path: `./slides/${slide.slug}/` })),
