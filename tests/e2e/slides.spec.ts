@@ -62,15 +62,13 @@ for (const [index, slide] of slides.entries()) {
       // Each check keeps the time it had as a test of its own.
       const perCheck = test.info().project.timeout;
       test.setTimeout(CHECKS * perCheck);
-      let visited = false;
       /** A check of the walk, from a new visit's start (the test's page is one at first). */
       const check = (name: string, body: () => Promise<void>) =>
         test.step(
           name,
           async () => {
-            if (visited) await newVisit(page);
-            visited = true;
             await body();
+            await newVisit(page);
           },
           { timeout: perCheck },
         );

@@ -6,13 +6,14 @@
 import { test as base, type BrowserContext, type Page } from '@playwright/test';
 
 /**
- * Makes the page a new visitor's, as a new browser context would: no permission granted, the
- * site's localStorage and the tab's sessionStorage empty (language, present mode, saved work).
- * Emptied from a plain file of the site, where no script of the lesson runs to write them again.
+ * Makes the next page load a new visitor's, as a new browser context would: no permission granted,
+ * the site's localStorage and the tab's sessionStorage empty (language, present mode, saved work).
+ * Run where a check or a test ends, on a page of the site (the lesson writes its storage on a
+ * reader's actions, not as a page is left); from elsewhere it first opens a plain file of the site.
  */
 export async function newVisit(page: Page): Promise<void> {
   await page.context().clearPermissions();
-  await page.goto('./robots.txt');
+  if (!page.url().startsWith('http')) await page.goto('./robots.txt');
   await page.evaluate(() => {
     localStorage.clear();
     sessionStorage.clear();
@@ -21,8 +22,9 @@ export async function newVisit(page: Page): Promise<void> {
 
 /**
  * Playwright's `test`, with one browser context per worker: each test gets a new tab in it, a new
- * visit's (above). Only the HTTP cache carries from test to test. The context takes the config's
- * baseURL, viewport and service-worker rule (a `test.use` of other context options has no effect).
+ * visit's (above, run as the test before it ended). Only the HTTP cache carries from test to test.
+ * The context takes the config's baseURL, viewport and service-worker rule (a `test.use` of other
+ * context options has no effect).
  */
 export const test = base.extend<object, { sharedContext: BrowserContext }>({
   sharedContext: [
@@ -39,8 +41,9 @@ export const test = base.extend<object, { sharedContext: BrowserContext }>({
   },
   page: async ({ sharedContext }, use) => {
     const page = await sharedContext.newPage();
-    await newVisit(page);
     await use(page);
+    // The next test's tab starts with a new sessionStorage; the site's storage is emptied here.
+    await newVisit(page);
     await page.close();
   },
 });
