@@ -31,6 +31,7 @@ import { h, uid } from '../shell/dom';
 import { formatNumber } from '../format/format';
 import { getLanguage, onPreferencesChange } from '../shell/preferences';
 import { t, type Bilingual } from '../shell/strings';
+import { STAGE_PAPER } from '../scene/stage';
 
 export type { Complex };
 
@@ -57,7 +58,6 @@ export function rgba(hex: string, alpha = 1): Rgba {
   return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255, alpha];
 }
 
-const PAPER: readonly [number, number, number] = [0.97, 0.965, 0.95];
 const GRID_MINOR = rgba('#000000', 0.05);
 const GRID_MAJOR = rgba('#000000', 0.11);
 const AXIS = rgba('#3d434b', 0.9);
@@ -101,10 +101,11 @@ export interface PlaneDrawing {
   readonly view: PlaneView;
 }
 
+/** A scene's meshes (e.g. from `withResources`, gl/resources.ts). */
 export interface PlaneMeshes {
   setup(gl: WebGL2RenderingContext): void;
   /** Draws meshes with `renderer.drawRotated`, over the grid and under the strokes. */
-  draw(renderer: PlaneRenderer, view: PlaneView): void;
+  draw(gl: WebGL2RenderingContext, renderer: PlaneRenderer, view: PlaneView): void;
   teardown(gl: WebGL2RenderingContext): void;
 }
 
@@ -220,7 +221,7 @@ export class ComplexPlane {
         this.renderer?.dispose();
         this.renderer = undefined;
       },
-      draw: (_context, frame) => this.draw(frame.width),
+      draw: (context, frame) => this.draw(context, frame.width),
     });
 
     const down = (event: PointerEvent) => this.onDown(event);
@@ -266,7 +267,7 @@ export class ComplexPlane {
     this.element.remove();
   }
 
-  private draw(deviceWidth: number): void {
+  private draw(gl: WebGL2RenderingContext, deviceWidth: number): void {
     const renderer = this.renderer;
     if (!renderer) return;
     if (this.options.fit && !this.drag)
@@ -279,11 +280,11 @@ export class ComplexPlane {
       );
     const view = this.view;
     const ratio = deviceWidth / Math.max(1, view.width);
-    renderer.begin(PAPER);
+    renderer.begin(STAGE_PAPER);
     this.painter.begin(view.pixelsPerUnit, ratio);
     this.drawGrid(view);
     renderer.drawPainter(this.painter, view);
-    this.options.meshes?.draw(renderer, view);
+    this.options.meshes?.draw(gl, renderer, view);
     this.painter.begin(view.pixelsPerUnit, ratio);
     this.options.draw({ painter: this.painter, view });
     for (const handle of this.options.handles) {
