@@ -13,7 +13,7 @@ import {
   normalizeQuat,
   rotateVec3,
 } from '../../src/math';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 import { distinctColours } from './pixels';
 import { accessibilityViolations } from './a11y';
 
@@ -114,8 +114,7 @@ async function drag(page: Page, points: { x: number; y: number }[]): Promise<voi
 }
 
 async function open(page: Page, path: string): Promise<string[]> {
-  const problems = watchConsole(page);
-  await page.goto(path);
+  const problems = await openWatched(page, path);
   await expect(page.locator('.stage-canvas')).toHaveAttribute('data-quaternion', /,/);
   return problems;
 }
@@ -557,8 +556,7 @@ test.describe('playground', () => {
   });
 
   test('is linked from the title page and from the slide', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./');
+    const problems = await openWatched(page, './');
     await page.getByRole('link', { name: 'O arcball em tamanho grande' }).click();
     await page.waitForURL('**/playground/');
     await expect(page.locator('.stage-canvas')).toBeVisible();

@@ -5,7 +5,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { complexAbs, complexArg, complexMultiply } from '../../src/math';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 import { colourAt } from './pixels';
 
 type Complex = readonly [number, number];
@@ -51,8 +51,7 @@ test.describe('complex-numbers', () => {
   test('dragging z with the mouse moves it, and the sum and product follow the formulas', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/complex-numbers/');
+    const problems = await openWatched(page, './slides/complex-numbers/');
     await mouseDrag(page, [1.5, 0.5], [1.3, -0.7]);
     const z: Complex = [1.3, -0.7],
       w: Complex = [0.5, 1];
@@ -162,8 +161,7 @@ test.describe('euler-formula', () => {
   test('dragging e^{iφ} round the circle sets φ, with cos φ and sin φ; dragging z sets r', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/euler-formula/');
+    const problems = await openWatched(page, './slides/euler-formula/');
     const start: Complex = [Math.cos(deg(40)), Math.sin(deg(40))];
     // Dropped near 90°: the drag lands on the multiple of 15°.
     await mouseDrag(page, start, [Math.cos(deg(91)), Math.sin(deg(91))]);
@@ -283,8 +281,7 @@ test.describe('complex-rotation', () => {
   test('the shader turns the F by c: the arm is where c·z puts it, not where −c or c̄ would', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/complex-rotation/?angle=90');
+    const problems = await openWatched(page, './slides/complex-rotation/?angle=90');
     await expect(readouts(page)).toContainText('c = 0,000 + 1,000i');
     await expect(page.locator('.rotor-value')).toContainText('vec2(0.000, 1.000)');
     // i·(x + yi) = −y + xi.

@@ -1,4 +1,4 @@
-import type { Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 
 const PLAYWRIGHT_BLOCKED_WORKER = 'Service Worker registration blocked by Playwright';
 
@@ -30,4 +30,18 @@ export async function reportCspViolations(page: Page): Promise<void> {
       );
     });
   });
+}
+
+/** Opens `path` with the page's console watched from before the load: the problems it collects. */
+export async function openWatched(page: Page, path: string): Promise<string[]> {
+  const problems = watchConsole(page);
+  await page.goto(path);
+  return problems;
+}
+
+/** Opens a slide as openWatched does, and waits for its demo's canvas. */
+export async function openSlide(page: Page, slug: string, query = ''): Promise<string[]> {
+  const problems = await openWatched(page, `./slides/${slug}/${query}`);
+  await expect(page.locator('.stage-canvas')).toBeVisible();
+  return problems;
 }

@@ -4,7 +4,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { mat3FromEuler } from '../../src/math';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 
@@ -17,8 +17,7 @@ test.describe('euler-matrices', () => {
   test('writes the product symbolically and evaluates it for the chosen angles', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/euler-matrices/?a1=30&a2=40&a3=-25&lang=en');
+    const problems = await openWatched(page, './slides/euler-matrices/?a1=30&a2=40&a3=-25&lang=en');
     const product = '.formula-strip .matrix-brackets.product';
     expect(await entries(page, product)).toEqual([
       'c₂c₃',
@@ -81,8 +80,7 @@ test.describe('euler-matrices', () => {
 
 test.describe('euler-sequences', () => {
   test('the two readings differ on the way and meet at the end', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/euler-sequences/?t=1.5&lang=en');
+    const problems = await openWatched(page, './slides/euler-sequences/?t=1.5&lang=en');
     const distance = page.locator('.reading-distance');
     await expect(distance).toContainText('differ by a rotation of');
     await expect(page.locator('.reading-title').nth(1)).toContainText('zyx (γ, β, α), extrinsic');

@@ -10,15 +10,14 @@ import {
   solutionSource,
   starterSource,
 } from '../../src/slides/exercise/sources';
-import { watchConsole } from './console';
+import { openWatched, watchConsole } from './console';
 import { distinctColours } from './pixels';
 
 const PAGE = './slides/exercise/';
 const solution = solutionSource('en');
 
 async function open(page: Page, query = ''): Promise<string[]> {
-  const problems = watchConsole(page);
-  await page.goto(`${PAGE}${query}`);
+  const problems = await openWatched(page, `${PAGE}${query}`);
   await expect(page.locator('.exercise-editor .cm-content')).toBeVisible();
   return problems;
 }

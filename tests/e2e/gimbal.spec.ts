@@ -9,12 +9,11 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { afterRender } from './frames';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 import { colourAt, coloursAt, distinctColours } from './pixels';
 
 const open = async (page: Page, slug: string, query = '') => {
-  const problems = watchConsole(page);
-  await page.goto(`./slides/${slug}/${query}`);
+  const problems = await openWatched(page, `./slides/${slug}/${query}`);
   await expect(page.locator('.stage-canvas')).toBeVisible();
   await page.waitForFunction(() => window.gimbalRigTest?.ringHandle(0, 0) != null);
   return problems;

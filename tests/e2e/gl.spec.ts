@@ -1,13 +1,12 @@
 import { expect, test, type Page } from '@playwright/test';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 import { distinctColours } from './pixels';
 import type { GlHarness } from './harness/gl-harness';
 
 const HARNESS = './tests/e2e/harness/gl.html';
 
 async function open(page: Page): Promise<string[]> {
-  const problems = watchConsole(page);
-  await page.goto(HARNESS);
+  const problems = await openWatched(page, HARNESS);
   await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
   return problems;
 }

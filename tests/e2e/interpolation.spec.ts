@@ -12,19 +12,12 @@
  * `data-raw` and `data-repaired` (the error shown, never repaired and re-orthonormalized).
  */
 import { expect, test, type Page } from '@playwright/test';
-import { watchConsole } from './console';
+import { openSlide } from './console';
 import { afterRender } from './frames';
 import { distinctColours } from './pixels';
 
 // A slide's first frame compiles shaders on a software renderer: slow on a busy machine.
 test.describe.configure({ timeout: 120_000 });
-
-async function open(page: Page, slug: string, query = ''): Promise<string[]> {
-  const problems = watchConsole(page);
-  await page.goto(`./slides/${slug}/${query}`);
-  await expect(page.locator('.stage-canvas')).toBeVisible();
-  return problems;
-}
 
 const row = (page: Page, path: string) => page.locator(`.path-row[data-path="${path}"]`);
 const data = async (page: Page, path: string, key: string) =>
@@ -34,7 +27,7 @@ const nose = async (page: Page, path: string) =>
 
 test.describe('euler-interpolation', () => {
   test('each sequence takes its own path, and none turns less than slerp', async ({ page }) => {
-    const problems = await open(page, 'euler-interpolation');
+    const problems = await openSlide(page, 'euler-interpolation');
     await expect(page.locator('.path-row')).toHaveCount(4);
     const paths = ['slerp', 'XYZ', 'ZYX', 'ZXZ'];
     const noses = await Promise.all(paths.map((p) => nose(page, p)));
@@ -56,7 +49,7 @@ test.describe('euler-interpolation', () => {
   });
 
   test('slerp moves a nose perpendicular to its axis along a great circle', async ({ page }) => {
-    await open(page, 'euler-interpolation');
+    await openSlide(page, 'euler-interpolation');
     await page.getByRole('button', { name: 'Só guinada' }).click();
     await expect(page.locator('.slerp-note')).toContainText('um grande círculo da esfera');
     expect(await data(page, 'slerp', 'origin-plane-distance')).toBeLessThan(1e-6);
@@ -72,7 +65,7 @@ test.describe('euler-interpolation', () => {
   });
 
   test('near gimbal lock ZYX takes a long detour and says so', async ({ page }) => {
-    await open(page, 'euler-interpolation');
+    await openSlide(page, 'euler-interpolation');
     await page.getByRole('button', { name: 'Perto do travamento' }).click();
     await expect(row(page, 'ZYX').locator('.lock-warning')).toContainText('perto do travamento');
     const ratio = (await data(page, 'ZYX', 'turned')) / (await data(page, 'slerp', 'turned'));
@@ -81,7 +74,7 @@ test.describe('euler-interpolation', () => {
   });
 
   test('angles that pass ±180° go the short way, unless asked not to', async ({ page }) => {
-    await open(page, 'euler-interpolation');
+    await openSlide(page, 'euler-interpolation');
     await page.getByRole('button', { name: 'Cruzando ±180°' }).click();
     await afterRender(page);
     const short = await data(page, 'ZYX', 'turned');
@@ -91,7 +84,7 @@ test.describe('euler-interpolation', () => {
   });
 
   test('sequences are toggled, t is typed or played, and the link keeps them', async ({ page }) => {
-    await open(page, 'euler-interpolation');
+    await openSlide(page, 'euler-interpolation');
     await page.getByRole('checkbox', { name: 'YXZ' }).check();
     await page.getByRole('checkbox', { name: 'ZXZ' }).uncheck();
     await expect(page.locator('.path-row')).toHaveCount(4);
@@ -139,7 +132,7 @@ test.describe('matrix-representation', () => {
   test('the entry-wise average of two rotations shrinks; slerp stays a rotation', async ({
     page,
   }) => {
-    const problems = await open(page, 'matrix-representation');
+    const problems = await openSlide(page, 'matrix-representation');
     // The default pair is 158° apart: at t = ½, det = cos²(79°) ≈ 0.036.
     expect(await det(page, '.matrix-readout')).toBeLessThan(0.1);
     expect(await det(page, '.matrix-readout')).toBeCloseTo(Math.cos((79 * Math.PI) / 180) ** 2, 3);
@@ -162,7 +155,7 @@ test.describe('matrix-representation', () => {
   });
 
   test('float32 drift grows without repair and stays bounded with it', async ({ page }) => {
-    const problems = await open(page, 'matrix-representation');
+    const problems = await openSlide(page, 'matrix-representation');
     await expect(page.locator('.drift-progress')).toHaveText('Pronto: 100.000 passos.', {
       timeout: 30_000,
     });
@@ -197,7 +190,7 @@ test.describe('matrix-representation', () => {
   });
 
   test('a long run is computed in slices, without freezing the page', async ({ page }) => {
-    await open(page, 'matrix-representation');
+    await openSlide(page, 'matrix-representation');
     await expect(page.locator('.drift-progress')).toHaveText(/^Pronto/);
     // Every progress text, when the run started and ended, and the longest task meanwhile.
     await page.evaluate(() => {
@@ -239,7 +232,7 @@ test.describe('matrix-representation', () => {
   });
 
   test('the drift panel speaks English too', async ({ page }) => {
-    await open(page, 'matrix-representation', '?lang=en&step=2');
+    await openSlide(page, 'matrix-representation', '?lang=en&step=2');
     await expect(page.locator('.drift-progress')).toHaveText('Done: 100,000 steps.');
     await expect(page.locator('.drift-panel')).not.toContainText(/[ãõçê]/);
     await expect(page.locator('.drift-panel')).toContainText('Re-orthonormalized every 100');

@@ -8,7 +8,7 @@ import { createServer, type Server } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 
 test.use({ serviceWorkers: 'allow' });
 
@@ -71,8 +71,7 @@ async function controlled(page: Page): Promise<void> {
 
 test('after one visit every slide opens with the server gone', async ({ page }) => {
   const host = await serve();
-  const problems = watchConsole(page);
-  await page.goto(`${host.origin}/`);
+  const problems = await openWatched(page, `${host.origin}/`);
   await controlled(page);
   host.server.closeAllConnections();
   await new Promise((resolve) => host.server.close(resolve));

@@ -3,15 +3,8 @@
  * the interactions that change them.
  */
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { watchConsole } from './console';
+import { openSlide } from './console';
 import { distinctColours } from './pixels';
-
-async function open(page: Page, slug: string, query = ''): Promise<string[]> {
-  const problems = watchConsole(page);
-  await page.goto(`./slides/${slug}/${query}`);
-  await expect(page.locator('.stage-canvas')).toBeVisible();
-  return problems;
-}
 
 /** A matrix readout's entries, row by row, as numbers (pt-BR or English notation). */
 async function entries(matrix: Locator): Promise<number[]> {
@@ -25,7 +18,7 @@ test.describe('commutativity', () => {
   test('shows the true products of Rx(90°) and Ry(90°) in both orders, and ‖A − B‖ = √6', async ({
     page,
   }) => {
-    const problems = await open(page, 'commutativity');
+    const problems = await openSlide(page, 'commutativity');
     const [a, b] = [0, 1].map((i) => page.locator('.demo-readouts .sequence-readout').nth(i));
     await expect(a!.locator('.formula-line')).toHaveText('A = Rx(90°) · Ry(90°)');
     await expect(b!.locator('.formula-line')).toHaveText('B = Ry(90°) · Rx(90°)');
@@ -46,7 +39,7 @@ test.describe('commutativity', () => {
   });
 
   test('the same axis twice commutes, typed or from a link', async ({ page }) => {
-    await open(page, 'commutativity');
+    await openSlide(page, 'commutativity');
     await page.getByRole('combobox', { name: 'Q, o fator da direita: eixo' }).selectOption('x');
     const angle = page.getByRole('textbox', { name: /P, o fator da esquerda: ângulo/ });
     await angle.fill('30');
@@ -58,7 +51,7 @@ test.describe('commutativity', () => {
     await expect.poll(() => new URL(page.url()).search).toContain('qAxis=x');
     await expect.poll(() => new URL(page.url()).search).toContain('pAngle=30');
     // Two half-turns about different axes commute too, and the link says so.
-    await open(page, 'commutativity', '?pAngle=180&qAngle=180&lang=en');
+    await openSlide(page, 'commutativity', '?pAngle=180&qAngle=180&lang=en');
     await expect(readouts.locator('.verdict-line')).toContainText('Two half-turns');
     await expect(readouts.locator('.distance-line')).toHaveText('‖A − B‖ = 0 (< 10⁻⁹)');
   });
@@ -66,7 +59,7 @@ test.describe('commutativity', () => {
   test('steps from the identity through each factor, and the units switch reaches the formulas', async ({
     page,
   }) => {
-    await open(page, 'commutativity');
+    await openSlide(page, 'commutativity');
     const status = page.locator('.step-status');
     await page.getByRole('button', { name: 'Voltar ao início' }).click();
     await expect(status).toContainText('Início');
@@ -93,7 +86,7 @@ test.describe('commutativity', () => {
 
   test('with reduced motion a step jumps at once', async ({ page }) => {
     await page.emulateMedia({ reducedMotion: 'reduce' });
-    await open(page, 'commutativity', '?t=0');
+    await openSlide(page, 'commutativity', '?t=0');
     await page.getByRole('button', { name: 'Passo ▶', exact: true }).click();
     await expect(page.locator('.step-range')).toHaveValue('1');
     await expect(page.getByRole('button', { name: /Animar/ })).toHaveAttribute(
@@ -107,7 +100,7 @@ test.describe('equivalences', () => {
   test('Ry(180°)Rx(180°) and Rz(180°) are one orientation; a changed angle breaks it', async ({
     page,
   }) => {
-    const problems = await open(page, 'equivalences');
+    const problems = await openSlide(page, 'equivalences');
     const readouts = page.locator('.demo-readouts');
     await expect(readouts.locator('.formula-line').first()).toHaveText('A = Ry(180°) · Rx(180°)');
     await expect(readouts.locator('.formula-line').nth(1)).toHaveText('B = Rz(180°)');
@@ -133,7 +126,7 @@ test.describe('equivalences', () => {
   test('intrinsic XYZ(a, b, c) equals extrinsic zyx(c, b, a); rows can be emptied', async ({
     page,
   }) => {
-    await open(page, 'equivalences', '?lang=en');
+    await openSlide(page, 'equivalences', '?lang=en');
     // A turn added to a sequence shown at its end keeps it at the end.
     await page.getByRole('combobox', { name: 'A, turn 3: axis' }).selectOption('z');
     await expect(page.locator('.step-range')).toHaveValue('3');
@@ -155,7 +148,7 @@ test.describe('equivalences', () => {
   });
 
   test('a malformed sequence in the link is reported and the default used', async ({ page }) => {
-    const problems = await open(page, 'equivalences', '?A=q90,x1&B=x10,y20,z30,x40');
+    const problems = await openSlide(page, 'equivalences', '?A=q90,x1&B=x10,y20,z30,x40');
     await expect(page.locator('.url-notice li')).toHaveCount(2);
     await expect(page.locator('.url-notice')).toContainText('"q90"');
     await expect(page.locator('.demo-readouts .verdict-line')).toContainText('Mesma orientação');
@@ -170,7 +163,7 @@ test.describe('rotation order', () => {
   test('the same angles read about the world and the body axes end in different poses', async ({
     page,
   }) => {
-    const problems = await open(page, 'rotation-order');
+    const problems = await openSlide(page, 'rotation-order');
     const body = await entries(poseNow(page));
     expect(await entries(finals(page).first())).toEqual(body);
     await page.getByRole('button', { name: 'Eixos do mundo (fixos)' }).click();
@@ -186,7 +179,7 @@ test.describe('rotation order', () => {
   test('body XYZ(a, b, c) is world zyx(c, b, a): reversing and switching keeps the pose', async ({
     page,
   }) => {
-    await open(page, 'rotation-order', '?s=x30,y45,z60&lang=en');
+    await openSlide(page, 'rotation-order', '?s=x30,y45,z60&lang=en');
     await expect(page.locator('.demo-readouts .convention-line').first()).toHaveText(
       'Euler angles: intrinsic convention XYZ(30°; 45°; 60°)',
     );
@@ -209,7 +202,7 @@ test.describe('rotation order', () => {
     page,
   }) => {
     test.slow();
-    const problems = await open(page, 'rotation-order');
+    const problems = await openSlide(page, 'rotation-order');
     const status = page.locator('.step-status');
     const play = page.getByRole('button', { name: /Animar|Pausar/ });
     await play.click();

@@ -4,7 +4,7 @@
  */
 import { expect, test } from '@playwright/test';
 import { mat3FromQuat, normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../src/math';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 
 const deg = (d: number) => (d * Math.PI) / 180;
 const fixed = (x: number, digits: number) => {
@@ -16,8 +16,10 @@ test.describe('rotating-points', () => {
   test('r p is not a point, (r p) r⁻¹ is the rotated point, and the swapped order turns back', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/rotating-points/?lang=en&axis=0,0,1&angle=90&v=1,0,1');
+    const problems = await openWatched(
+      page,
+      './slides/rotating-points/?lang=en&axis=0,0,1&angle=90&v=1,0,1',
+    );
     const q = quatFromAxisAngle(new Float64Array(4), [0, 0, 1], deg(90));
     const moved = rotateVec3(new Float64Array(3), q, [1, 0, 1]);
     await expect(page.locator('.moved-point')).toHaveText(
@@ -55,8 +57,7 @@ test.describe('quaternion-to-matrix', () => {
   test('the default q and a random one are unit: a rotation, on which both constructions agree', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternion-to-matrix/?lang=en');
+    const problems = await openWatched(page, './slides/quaternion-to-matrix/?lang=en');
     for (let i = 0; i < 3; i++) {
       await expect(page.locator('.matrix-readout .verdict')).toHaveText('✓ is a rotation');
       await expect(page.locator('.formula-agreement')).toHaveText(
@@ -104,8 +105,10 @@ test.describe('quaternion-to-matrix', () => {
   test('the formula matches the sandwich for a unit q, and breaks for a non-unit one', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternion-to-matrix/?lang=en&q0=0.5&q1=0.5&q2=0.5&q3=0.5');
+    const problems = await openWatched(
+      page,
+      './slides/quaternion-to-matrix/?lang=en&q0=0.5&q1=0.5&q2=0.5&q3=0.5',
+    );
     await expect(page.locator('.formula-agreement')).toHaveText(/^Both constructions agree/);
     const m = mat3FromQuat(new Float64Array(9), [0.5, 0.5, 0.5, 0.5]);
     const rows = [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => fixed(m[3 * c + r] as number, 3)));
@@ -140,8 +143,10 @@ test.describe('quaternion-to-axis-angle', () => {
   test('acos gives θ = 0 and an axis v/0 at θ = 10⁻⁹, v still holding θ/2, while atan2 recovers angle and axis', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternion-to-axis-angle/?lang=en&theta=1e-9');
+    const problems = await openWatched(
+      page,
+      './slides/quaternion-to-axis-angle/?lang=en&theta=1e-9',
+    );
     // q₀ rounds to 1 but |v| = sin(θ/2) does not: the division is v/0, not 0/0.
     await expect(page.locator('.by-acos td').nth(2)).toHaveText('infinite (v/0, with v ≠ 0)');
     await expect(page.locator('.by-atan2 td').first()).toHaveText('1.00·10⁻⁹ rad');

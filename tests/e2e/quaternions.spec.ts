@@ -12,7 +12,7 @@ import {
   quatFromAxisAngle,
   rotationAngleBetween,
 } from '../../src/math';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 import { distinctColours } from './pixels';
 
 const deg = (d: number) => (d * Math.PI) / 180;
@@ -48,8 +48,7 @@ test.describe('quaternion-product', () => {
   test('the calculator’s result is the library’s hamilton product, term by term', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternion-product/?lang=en');
+    const problems = await openWatched(page, './slides/quaternion-product/?lang=en');
     await typeQuaternion(page, 'p', [0.5, -1.25, 2, 3]);
     await typeQuaternion(page, 'q', [-2, 0.75, 1.5, -0.5]);
     await expect(page).toHaveURL(/p=-1\.25,2,3,0\.5/);
@@ -102,8 +101,7 @@ test.describe('quaternions', () => {
   test('the table holds Hamilton’s sixteen products, and a click explains one', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternions/?lang=en');
+    const problems = await openWatched(page, './slides/quaternions/?lang=en');
     const expected = [
       ['1', 'i', 'j', 'k'],
       ['i', '−1', 'k', '−j'],
@@ -158,8 +156,7 @@ test.describe('quaternions', () => {
   });
 
   test('once i × j is done, the arrow is on z, as for k alone', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternions/?row=1&col=k&lang=en');
+    const problems = await openWatched(page, './slides/quaternions/?row=1&col=k&lang=en');
     // The canvas alone: the labels over it name the product, which differs.
     await page.locator('.stage-labels').evaluate((labels) => (labels.style.visibility = 'hidden'));
     const canvas = page.locator('.stage-canvas');
@@ -214,8 +211,7 @@ test.describe('quaternion-properties', () => {
   }
 
   test('pq ≠ qp while every other identity holds, for a rolled triple too', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternion-properties/?lang=en');
+    const problems = await openWatched(page, './slides/quaternion-properties/?lang=en');
     await expectIdentities(page);
     const p0 = await page.getByLabel('p₀', { exact: true }).inputValue();
     await page.getByRole('button', { name: 'Roll new p, q, r' }).click();
@@ -298,8 +294,7 @@ test.describe('unit-quaternions', () => {
 
 test.describe('sphere-rotation', () => {
   test('dragging P′ on the sphere changes the angle, as its new place says', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/sphere-rotation/?lang=en');
+    const problems = await openWatched(page, './slides/sphere-rotation/?lang=en');
     const angleLine = page.locator('.demo-readouts .big-readout');
     await expect(angleLine).toHaveText('θ = atan2(|P × P′|, P · P′) = 114.8°');
     const canvas = page.locator('.stage-canvas');
@@ -359,8 +354,7 @@ test.describe('quaternion-rotation', () => {
   test('swapping the order changes the result when the axes differ, not when they agree', async ({
     page,
   }) => {
-    const problems = watchConsole(page);
-    await page.goto('./slides/quaternion-rotation/?lang=en');
+    const problems = await openWatched(page, './slides/quaternion-rotation/?lang=en');
     // q1 = 90° about x, q2 = 90° about y: q2 q1 = Ry(90°) Rx(90°).
     const q1 = quatFromAxisAngle(new Float64Array(4), [1, 0, 0], deg(90));
     const q2 = quatFromAxisAngle(new Float64Array(4), [0, 1, 0], deg(90));

@@ -11,25 +11,18 @@ import {
   quatFromAxisAngle,
   stereographicProjection,
 } from '../../src/math';
-import { watchConsole } from './console';
+import { openSlide } from './console';
 
 test.describe.configure({ timeout: 120_000 });
 
 const deg = (d: number) => (d * Math.PI) / 180;
-
-async function open(page: Page, slug: string, query = ''): Promise<string[]> {
-  const problems = watchConsole(page);
-  await page.goto(`./slides/${slug}/${query}`);
-  await expect(page.locator('.stage-canvas')).toBeVisible();
-  return problems;
-}
 
 const numbers = async (page: Page, selector: string, key: string) =>
   ((await page.locator(selector).getAttribute(`data-${key}`)) ?? '').split(',').map(Number);
 
 test.describe('hyperspheres', () => {
   test('q and −q are drawn where the stereographic projection puts them', async ({ page }) => {
-    const problems = await open(page, 'hyperspheres', '?alon=-30&alat=10&qa=200&lang=en');
+    const problems = await openSlide(page, 'hyperspheres', '?alon=-30&alat=10&qa=200&lang=en');
     const q = quatFromAxisAngle(
       new Float64Array(4),
       pointFromLongitudeLatitude(new Float64Array(3), deg(-30), deg(10)),
@@ -50,7 +43,7 @@ test.describe('hyperspheres', () => {
   });
 
   test('180° along the arc is a 360° turn to −q, the whole circle 720°', async ({ page }) => {
-    const problems = await open(page, 'hyperspheres', '?lang=en');
+    const problems = await openSlide(page, 'hyperspheres', '?lang=en');
     await page.getByRole('button', { name: 's = 180°' }).click();
     await expect(page.locator('.s3-distance')).toContainText('s = 180.0°');
     await expect(page.locator('.s3-turn')).toContainText('2s = 360.0°');
@@ -94,7 +87,7 @@ test.describe('quaternion-interpolation', () => {
   }) => {
     // By default −q lies over −i in the picture, and slerp at t = 0.5 right beside them.
     for (const t of ['0.5', '0.7', '0.9']) {
-      const problems = await open(page, 'quaternion-interpolation', `?t=${t}`);
+      const problems = await openSlide(page, 'quaternion-interpolation', `?t=${t}`);
       await expect.poll(() => coveredLabels(page), { message: `t = ${t}` }).toEqual([]);
       expect(problems).toEqual([]);
     }
@@ -103,7 +96,7 @@ test.describe('quaternion-interpolation', () => {
   test('p · q < 0 is flagged; the shortest switch picks the other arc and turn', async ({
     page,
   }) => {
-    const problems = await open(page, 'quaternion-interpolation', '?lang=en');
+    const problems = await openSlide(page, 'quaternion-interpolation', '?lang=en');
     const dot = page.locator('.s3-dot');
     const followed = page.locator('.s3-followed');
     await expect(dot).toHaveAttribute('data-sign', 'negative');

@@ -5,7 +5,7 @@
  */
 import { expect, type Page } from '@playwright/test';
 import { slides } from '../../src/slides/manifest';
-import { reportCspViolations, watchConsole } from './console';
+import { openWatched, reportCspViolations, watchConsole } from './console';
 import { distinctColours } from './pixels';
 import { accessibilityViolations } from './a11y';
 import { newVisit, test } from './visit';
@@ -380,8 +380,7 @@ test('rotation-matrices: an edited entry breaks the rotation, the nearest rotati
 });
 
 test('the <rotation-demo> element shows a demo on a plain page', async ({ page }) => {
-  const problems = watchConsole(page);
-  await page.goto('./tests/e2e/harness/embed.html');
+  const problems = await openWatched(page, './tests/e2e/harness/embed.html');
   const frame = page.frameLocator('rotation-demo:not(#bad) iframe');
   await expect(frame.locator('.stage-canvas')).toBeVisible();
   await expect(frame.locator('html')).toHaveAttribute('lang', 'en');

@@ -4,14 +4,13 @@
  * comes back turned by its area. Motion is reduced, so every move lands at once.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 
 const SLIDE = './slides/spheres/?lang=en';
 
 async function open(page: Page, query = ''): Promise<string[]> {
   await page.emulateMedia({ reducedMotion: 'reduce' });
-  const problems = watchConsole(page);
-  await page.goto(SLIDE + query);
+  const problems = await openWatched(page, SLIDE + query);
   await expect(page.locator('.stage-canvas')).toBeVisible();
   return problems;
 }

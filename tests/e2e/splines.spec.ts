@@ -5,17 +5,10 @@
  * main.ts.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { watchConsole } from './console';
+import { openSlide } from './console';
 
 // A slide's first frame compiles shaders on a software renderer: slow on a busy machine.
 test.describe.configure({ timeout: 120_000 });
-
-async function open(page: Page, slug: string, query = ''): Promise<string[]> {
-  const problems = watchConsole(page);
-  await page.goto(`./slides/${slug}/${query}`);
-  await expect(page.locator('.stage-canvas')).toBeVisible();
-  return problems;
-}
 
 const number = async (page: Page, selector: string, key: string) =>
   Number(await page.locator(selector).getAttribute(`data-${key}`));
@@ -26,7 +19,7 @@ test.describe('lerp-slerp', () => {
   test('slerp turns at a constant speed, nlerp does not, and lerp leaves the sphere', async ({
     page,
   }) => {
-    const problems = await open(page, 'lerp-slerp');
+    const problems = await openSlide(page, 'lerp-slerp');
     const slerpMin = await number(page, row('slerp'), 'speed-min');
     const slerpMax = await number(page, row('slerp'), 'speed-max');
     // The wide preset: 170° from A to B, so slerp turns 170° per unit of t, all the way.
@@ -47,7 +40,7 @@ test.describe('lerp-slerp', () => {
   });
 
   test('a closer pair sags less, and t moves the race', async ({ page }) => {
-    await open(page, 'lerp-slerp');
+    await openSlide(page, 'lerp-slerp');
     await page.getByRole('button', { name: 'Um quarto de volta' }).click();
     await expect
       .poll(() => number(page, row('lerp'), 'norm'))
@@ -89,7 +82,7 @@ test.describe('multi-key-interpolation', () => {
   };
 
   test('piecewise slerp jumps at every inner key, SQUAD does not', async ({ page }) => {
-    const problems = await open(page, 'multi-key-interpolation');
+    const problems = await openSlide(page, 'multi-key-interpolation');
     await expect(joints(page)).toHaveCount(3);
     for (let i = 0; i < 3; i++) {
       expect(await jump(page, i, 'slerp')).toBeGreaterThan(0.05);
@@ -106,7 +99,7 @@ test.describe('multi-key-interpolation', () => {
   });
 
   test('keys added, removed and turned survive a copied link', async ({ page, context }) => {
-    await open(page, 'multi-key-interpolation');
+    await openSlide(page, 'multi-key-interpolation');
     // Add a key after key 2 (the selected one), remove key 5, turn the new key 3.
     await page.getByRole('button', { name: '+ Chave depois da selecionada' }).click();
     await expect(page.locator('.key-row:not([hidden])')).toHaveCount(6);
@@ -144,7 +137,7 @@ test.describe('multi-key-interpolation', () => {
   });
 
   test('dragging on the sphere turns the selected key', async ({ page }) => {
-    await open(page, 'multi-key-interpolation');
+    await openSlide(page, 'multi-key-interpolation');
     const canvas = page.locator('.stage-canvas');
     await expect(canvas).toHaveAttribute('data-ball-r', /^\d/);
     await expect(canvas).toHaveAttribute('data-arcball', 'ready');

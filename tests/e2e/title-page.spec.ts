@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { parts, slidePath, slides } from '../../src/slides/manifest';
-import { watchConsole } from './console';
+import { openWatched } from './console';
 
 /** The lecture's errata (CURRICULUM.md) in order, each with the slides it concerns. */
 const ERRATA_SLIDES = [
@@ -30,8 +30,7 @@ async function expectErrataLinked(page: Page, lang: 'pt' | 'en') {
 
 test.describe('title page', () => {
   test('renders the lesson in pt-BR with no console error or warning', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./');
+    const problems = await openWatched(page, './');
     await expect(page.locator('html')).toHaveAttribute('lang', 'pt-BR');
     await expect(page.locator('h1 [data-lang="pt"]')).toHaveText('Rotações e quatérnios');
     await expect(page.locator('h1 [data-lang="en"]')).toBeHidden();
@@ -58,8 +57,7 @@ test.describe('title page', () => {
   });
 
   test('switches to English, and is remembered', async ({ page }) => {
-    const problems = watchConsole(page);
-    await page.goto('./?lang=en');
+    const problems = await openWatched(page, './?lang=en');
     await expect(page.locator('html')).toHaveAttribute('lang', 'en');
     await expect(page.locator('h1 [data-lang="en"]')).toHaveText('Rotations and quaternions');
     await expect(page).toHaveTitle('Rotations and quaternions — an interactive lesson');

@@ -118,25 +118,19 @@ const CROSS_FORM: Record<Language, string> = {
 }`,
 };
 
+/** The sandwich written out; only its first comment is in the reader's language. */
+const SANDWICH_BODY = `vec4 hamilton(vec4 p, vec4 q) {
+  return vec4(p.w * q.xyz + q.w * p.xyz + cross(p.xyz, q.xyz), p.w * q.w - dot(p.xyz, q.xyz));
+}
+
+vec3 rotate(vec4 q, vec3 v) {
+  vec4 inverse = vec4(-q.xyz, q.w) / dot(q, q);   // q^-1 = q* / |q|^2
+  return hamilton(hamilton(q, vec4(v, 0.0)), inverse).xyz;   // q p q^-1, p = (v, 0)
+}`;
+
 const SANDWICH: Record<Language, string> = {
-  pt: `// O produto de Hamilton pq = (p0 q + q0 p + p x q, p0 q0 - p.q), escalar em w.
-vec4 hamilton(vec4 p, vec4 q) {
-  return vec4(p.w * q.xyz + q.w * p.xyz + cross(p.xyz, q.xyz), p.w * q.w - dot(p.xyz, q.xyz));
-}
-
-vec3 rotate(vec4 q, vec3 v) {
-  vec4 inverse = vec4(-q.xyz, q.w) / dot(q, q);   // q^-1 = q* / |q|^2
-  return hamilton(hamilton(q, vec4(v, 0.0)), inverse).xyz;   // q p q^-1, p = (v, 0)
-}`,
-  en: `// The Hamilton product pq = (p0 q + q0 p + p x q, p0 q0 - p.q), scalar in w.
-vec4 hamilton(vec4 p, vec4 q) {
-  return vec4(p.w * q.xyz + q.w * p.xyz + cross(p.xyz, q.xyz), p.w * q.w - dot(p.xyz, q.xyz));
-}
-
-vec3 rotate(vec4 q, vec3 v) {
-  vec4 inverse = vec4(-q.xyz, q.w) / dot(q, q);   // q^-1 = q* / |q|^2
-  return hamilton(hamilton(q, vec4(v, 0.0)), inverse).xyz;   // q p q^-1, p = (v, 0)
-}`,
+  pt: `// O produto de Hamilton pq = (p0 q + q0 p + p x q, p0 q0 - p.q), escalar em w.\n${SANDWICH_BODY}`,
+  en: `// The Hamilton product pq = (p0 q + q0 p + p x q, p0 q0 - p.q), scalar in w.\n${SANDWICH_BODY}`,
 };
 
 /** The reference: the two-cross-product form, after normalizing q. */
