@@ -130,6 +130,9 @@ export class MeshRenderer {
   }
 }
 
+/** lookAtPerspective's vertical field of view unless told otherwise: every stage's. */
+export const FIELD_OF_VIEW = Math.PI / 5;
+
 /**
  * A perspective camera looking from `eye` at `target` (Z up by default, as in the lesson's scenes),
  * written into `out` as one view-projection matrix.
@@ -140,7 +143,7 @@ export function lookAtPerspective(
   target: ReadonlyVec3,
   aspect: number,
   {
-    fieldOfViewInRadians = Math.PI / 5,
+    fieldOfViewInRadians = FIELD_OF_VIEW,
     near = 0.1,
     far = 100,
     up = [0, 0, 1] as ReadonlyVec3,

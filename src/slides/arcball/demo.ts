@@ -18,7 +18,7 @@ import {
   OBJ_MAX_TRIANGLES,
   type Mesh,
 } from '../../gl/geometry';
-import { MeshRenderer } from '../../gl/renderer';
+import { FIELD_OF_VIEW, MeshRenderer } from '../../gl/renderer';
 import { withResources } from '../../gl/resources';
 import { axisAngleFromQuat, conjugate, rotateVec3 } from '../../math/quat';
 import {
@@ -69,8 +69,6 @@ const CAMERA = {
   distance: 8,
   target: [0, 0, 0] as const,
 };
-/** lookAtPerspective's vertical field of view (the stage's). */
-const FIELD_OF_VIEW = Math.PI / 5;
 /** The ball's radius, as a fraction of half the view's smaller side. */
 const BALL_FRACTION = 0.88;
 /** The model's bounding sphere, as a fraction of the ball (a little room to see the ball around it). */

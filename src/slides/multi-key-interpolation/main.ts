@@ -22,7 +22,7 @@ import {
   type Color,
 } from '../../gl/geometry';
 import type { FrameInfo } from '../../gl/frame';
-import { MeshRenderer } from '../../gl/renderer';
+import { FIELD_OF_VIEW, MeshRenderer } from '../../gl/renderer';
 import { withResources } from '../../gl/resources';
 import { conjugate, rotateVec3 } from '../../math/quat';
 import { sampleQuatSpline, type QuatSpline, type SplineKind } from '../../math/interpolate';
@@ -92,8 +92,6 @@ const CAMERA = {
   distance: 7,
   target: [0, 0, 0] as const,
 };
-/** lookAtPerspective's vertical field of view (the stage's). */
-const FIELD_OF_VIEW = Math.PI / 5;
 const RADIUS = 1.6;
 const PLANE_SCALE = 0.72;
 const NOSE_TIP = 1.2;

@@ -31,7 +31,7 @@ import {
   type Color,
   type Vec3,
 } from '../../gl/geometry';
-import { MeshRenderer } from '../../gl/renderer';
+import { FIELD_OF_VIEW, MeshRenderer } from '../../gl/renderer';
 import {
   circleAbout,
   gimbalFrames,
@@ -88,7 +88,6 @@ const SLACK = { mouse: 12, touch: 22 };
 const OUTLINE: Color = [0.12, 0.13, 0.16];
 /** A turn by the keyboard (with Shift, ten times as much). */
 const KEY_STEP = Math.PI / 180;
-const FIELD_OF_VIEW = Math.PI / 5;
 
 /** How an axis letter turns the airplane (nose +X, left wing +Y, fin +Z). */
 export const MOTION_NAMES: Readonly<Record<'X' | 'Y' | 'Z', Bilingual>> = {
