@@ -9,7 +9,7 @@ import 'katex/dist/katex.min.css';
 import { quatFromSequence } from '../../math/sequence';
 import { type AxisIndex } from '../../math/euler';
 import { h } from '../../ui/shell/dom';
-import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { createTurnStage, sideBySide } from '../../ui/scene/turn-stage';
 import {
   currentTurn,
@@ -225,14 +225,8 @@ mountDemo(STATE, (demo) => {
   const model = modelChoice(demo, view);
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Os dois giros, P e Q', en: 'The two turns, P and Q' }),
-      editor.element,
-      presets,
-    ),
-    h('fieldset', {}, legend({ pt: 'Passo a passo', en: 'Step by step' }), player.element, status),
+    fieldset({ pt: 'Os dois giros, P e Q', en: 'The two turns, P and Q' }, editor.element, presets),
+    fieldset({ pt: 'Passo a passo', en: 'Step by step' }, player.element, status),
     model.element,
   );
   const productsNote = paragraph(

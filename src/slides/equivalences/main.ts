@@ -8,7 +8,7 @@ import 'katex/dist/katex.min.css';
 import { quatFromSequence, type AxisFrame } from '../../math/sequence';
 import { type AxisIndex } from '../../math/euler';
 import { h } from '../../ui/shell/dom';
-import { heading, legend } from '../../ui/shell/localized';
+import { fieldset, heading, legend } from '../../ui/shell/localized';
 import { createTurnStage, sideBySide } from '../../ui/scene/turn-stage';
 import {
   currentTurn,
@@ -173,7 +173,7 @@ mountDemo(STATE, (demo) => {
 
   const model = modelChoice(demo, view);
 
-  const fieldset = (name: 'A' | 'B', parts: ReturnType<typeof side>) =>
+  const sideFieldset = (name: 'A' | 'B', parts: ReturnType<typeof side>) =>
     h(
       'fieldset',
       { className: 'sequence-side' },
@@ -186,10 +186,10 @@ mountDemo(STATE, (demo) => {
       parts.editor.element,
     );
   context.controls.append(
-    fieldset('A', sideA),
-    fieldset('B', sideB),
+    sideFieldset('A', sideA),
+    sideFieldset('B', sideB),
     presets,
-    h('fieldset', {}, legend({ pt: 'Animação', en: 'Animation' }), player.element, status),
+    fieldset({ pt: 'Animação', en: 'Animation' }, player.element, status),
     model.element,
   );
   context.readouts.append(

@@ -30,7 +30,7 @@ import { quatFromEuler, eulerFromQuat } from '../../math/euler';
 import { randomUnitQuat, seededRandom } from '../../math/random';
 import { h } from '../../ui/shell/dom';
 import { formatAngle, formatNumber, formatTuple } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, legend, paragraph } from '../../ui/shell/localized';
 import { getLanguage } from '../../ui/shell/preferences';
 import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
@@ -655,13 +655,7 @@ mountDemo(STATE, (demo) => {
       h('div', { className: 'path-toggle-grid' }, ...sequenceBoxes),
       wrap.element,
     ),
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'De A até B', en: 'From A to B' }),
-      player.element,
-      follow.element,
-    ),
+    fieldset({ pt: 'De A até B', en: 'From A to B' }, player.element, follow.element),
   );
   context.readouts.append(
     heading({ pt: 'Os caminhos de A até B', en: 'The paths from A to B' }),

@@ -32,7 +32,7 @@ import {
 import { mountDemo } from '../../ui/demo/runtime';
 import { h } from '../../ui/shell/dom';
 import { formatAngle, formatNumber } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, boolean, choice, defineState } from '../../ui/demo/url-state';
@@ -174,10 +174,8 @@ mountDemo(STATE, (demo) => {
   const convention = h('p', { className: 'readout-line' });
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Ângulos e convenção', en: 'Angles and convention' }),
+    fieldset(
+      { pt: 'Ângulos e convenção', en: 'Angles and convention' },
       sequence.element,
       ...sliders.map((s) => s.element),
     ),

@@ -28,7 +28,7 @@ import { mat3FromQuat, rotateVec3 } from '../../math/quat';
 import { mountDemo } from '../../ui/demo/runtime';
 import { h } from '../../ui/shell/dom';
 import { formatAngle } from '../../ui/format/format';
-import { actionButton, heading, legend } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading } from '../../ui/shell/localized';
 import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number } from '../../ui/demo/url-state';
@@ -206,30 +206,29 @@ mountDemo(STATE, (demo) => {
   const kindOf = (seq: EulerSequence): Kind => (isIntrinsic(seq) ? 'intrinsic' : 'extrinsic');
   const compose = (order: string, kind: Kind) =>
     (kind === 'intrinsic' ? order : order.toLowerCase()) as EulerSequence;
+  /** The axis orders of one family (proper Euler or Tait–Bryan), as a group of radio buttons. */
+  const orderGroup = (label: Bilingual, proper: boolean) => ({
+    label,
+    options: ORDERS.filter((o) => isProperEuler(o as EulerSequence) === proper).map((o) => ({
+      value: o,
+      label: o,
+    })),
+  });
   const orders = demo.own(
     new RadioButtons<string>(
       { pt: 'Sequência de eixos', en: 'Axis sequence' },
       [
-        {
-          label: {
-            pt: 'Tait–Bryan: três eixos diferentes',
-            en: 'Tait–Bryan: three different axes',
-          },
-          options: ORDERS.filter((o) => !isProperEuler(o as EulerSequence)).map((o) => ({
-            value: o,
-            label: o,
-          })),
-        },
-        {
-          label: {
+        orderGroup(
+          { pt: 'Tait–Bryan: três eixos diferentes', en: 'Tait–Bryan: three different axes' },
+          false,
+        ),
+        orderGroup(
+          {
             pt: 'Euler próprias: o primeiro eixo se repete no fim',
             en: 'Proper Euler: the first axis comes back last',
           },
-          options: ORDERS.filter((o) => isProperEuler(o as EulerSequence)).map((o) => ({
-            value: o,
-            label: o,
-          })),
-        },
+          true,
+        ),
       ],
       axisOrder(values.seq),
       (order) => pick(compose(order, kindOf(values.seq))),
@@ -298,16 +297,9 @@ mountDemo(STATE, (demo) => {
     orders.element,
     kinds.element,
     convention,
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Os três ângulos', en: 'The three angles' }),
-      ...sliders.map((s) => s.element),
-    ),
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Animação', en: 'Animation' }),
+    fieldset({ pt: 'Os três ângulos', en: 'The three angles' }, ...sliders.map((s) => s.element)),
+    fieldset(
+      { pt: 'Animação', en: 'Animation' },
       progress.element,
       h('div', { className: 'button-row' }, back, play.element, forward),
     ),

@@ -17,7 +17,7 @@ import { withResources } from '../../gl/resources';
 import { normalizeQuat, quatFromAxisAngle, rotateVec3 } from '../../math/quat';
 import { h } from '../../ui/shell/dom';
 import { formatNumber } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { getLanguage, type Language } from '../../ui/shell/preferences';
 import { formatVector } from '../../ui/format/quaternion-text';
 import { directionAt, spherePointFor } from '../../ui/pointer/sphere-picker';
@@ -259,10 +259,8 @@ function setupExercise(demo: DemoScope<typeof STATE.schema>): DemoView {
       ),
   );
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'O quatérnio u_rotation', en: 'The quaternion u_rotation' }),
+    fieldset(
+      { pt: 'O quatérnio u_rotation', en: 'The quaternion u_rotation' },
       angleSlider.element,
       lengthSlider.element,
     ),

@@ -21,7 +21,7 @@ import {
   type S3Arc,
   type S3Point,
 } from '../../ui/scene/hypersphere-view';
-import { actionButton, heading, legend } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading } from '../../ui/shell/localized';
 import { progressPlayerFor } from '../../ui/widgets/progress-player';
 import { formatVector } from '../../ui/format/quaternion-text';
 import { directionAt, spherePointFor } from '../../ui/pointer/sphere-picker';
@@ -172,10 +172,8 @@ mountDemo(STATE, (demo) => {
   const pointLines = h('div', { className: 'readout-lines s3-points' });
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Andar pelo grande círculo', en: 'Walk along the great circle' }),
+    fieldset(
+      { pt: 'Andar pelo grande círculo', en: 'Walk along the great circle' },
       distance.element,
       h('div', { className: 'button-row' }, play.element, ...stops),
     ),

@@ -18,7 +18,7 @@ import { dot4, normalizeQuat, quatLength } from '../../math/quat';
 import { rotationAngleBetween } from '../../math/sphere';
 import { h } from '../../ui/shell/dom';
 import { formatAngle, formatNumber, formatQuaternionPair } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { createModelStage } from '../../ui/scene/model-stage';
 import { getUnits } from '../../ui/shell/preferences';
 import { t, type Bilingual } from '../../ui/shell/strings';
@@ -195,13 +195,11 @@ mountDemo(STATE, (demo) => {
   context.controls.append(
     pair.a.element,
     pair.b.element,
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Exemplos', en: 'Examples' }),
+    fieldset(
+      { pt: 'Exemplos', en: 'Examples' },
       h('div', { className: 'button-row' }, ...presetButtons),
     ),
-    h('fieldset', {}, legend({ pt: 'De A até B', en: 'From A to B' }), player.element),
+    fieldset({ pt: 'De A até B', en: 'From A to B' }, player.element),
   );
   context.readouts.append(
     heading({ pt: 'A corrida em t', en: 'The race at t' }),

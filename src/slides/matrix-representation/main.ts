@@ -19,7 +19,7 @@ import { quatFromEuler } from '../../math/euler';
 import { slerp } from '../../math/interpolate';
 import { h, uid } from '../../ui/shell/dom';
 import { formatAngle, formatCount, formatNumber, formatScientific } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { getLanguage } from '../../ui/shell/preferences';
 import { mountDemo } from '../../ui/demo/runtime';
 import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
@@ -264,13 +264,11 @@ mountDemo(STATE, (demo) => {
   context.controls.append(
     pair.a.element,
     pair.b.element,
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Exemplos', en: 'Examples' }),
+    fieldset(
+      { pt: 'Exemplos', en: 'Examples' },
       h('div', { className: 'button-row' }, ...pairButtons),
     ),
-    h('fieldset', {}, legend({ pt: 'De A até B', en: 'From A to B' }), player.element),
+    fieldset({ pt: 'De A até B', en: 'From A to B' }, player.element),
   );
   context.readouts.append(
     heading({

@@ -36,7 +36,7 @@ import {
   formatQuaternionPair,
   parseTypedNumber,
 } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, legend, paragraph } from '../../ui/shell/localized';
 import { getUnits } from '../../ui/shell/preferences';
 import { HIGHLIGHT, scaled } from '../../ui/scene/sphere-scene';
 import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
@@ -534,13 +534,7 @@ mountDemo(STATE, (demo) => {
 
   context.controls.append(
     viewSlider.element,
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Animação', en: 'Animation' }),
-      player.element,
-      kindChoice.element,
-    ),
+    fieldset({ pt: 'Animação', en: 'Animation' }, player.element, kindChoice.element),
     h(
       'fieldset',
       { className: 'key-editor' },
@@ -549,10 +543,8 @@ mountDemo(STATE, (demo) => {
       h('div', { className: 'button-row' }, addButton, resetButton, evenButton),
       addNote,
     ),
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Girar a chave selecionada (15°)', en: 'Turn the selected key (15°)' }),
+    fieldset(
+      { pt: 'Girar a chave selecionada (15°)', en: 'Turn the selected key (15°)' },
       h('div', { className: 'button-row' }, ...turnButtons.map((b) => b.button)),
     ),
   );

@@ -20,7 +20,7 @@ import {
   type S3Point,
 } from '../../ui/scene/hypersphere-view';
 import { GreatCircleFigure } from '../../ui/scene/great-circle-figure';
-import { actionButton, heading, legend } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading } from '../../ui/shell/localized';
 import { directionAt, SpherePointSliders } from '../../ui/pointer/sphere-picker';
 import { HANDLE_COLORS, HIGHLIGHT } from '../../ui/scene/sphere-scene';
 import { t } from '../../ui/shell/strings';
@@ -167,10 +167,8 @@ mountDemo(STATE, (demo) => {
   context.controls.append(
     pPoint.element,
     qPoint.element,
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'A interpolação', en: 'The interpolation' }),
+    fieldset(
+      { pt: 'A interpolação', en: 'The interpolation' },
       h('div', { className: 'button-row' }, shortest.element),
       player.element,
     ),

@@ -11,7 +11,7 @@ import { conjugate, hamilton, inverse, quatLength } from '../../math/quat';
 import { seededRandom } from '../../math/random';
 import { h } from '../../ui/shell/dom';
 import { formatNumber } from '../../ui/format/format';
-import { heading, legend } from '../../ui/shell/localized';
+import { fieldset, heading } from '../../ui/shell/localized';
 import { createModelStage } from '../../ui/scene/model-stage';
 import { formatQuaternion, formatVector } from '../../ui/format/quaternion-text';
 import { mountDemo } from '../../ui/demo/runtime';
@@ -380,7 +380,7 @@ mountDemo(STATE, (demo) => {
         en: 'Each is x₀ + x₁i + x₂j + x₃k, in the lecture’s order.',
       },
     }),
-    h('fieldset', {}, legend({ pt: 'Um escalar real', en: 'A real scalar' }), alpha.element),
+    fieldset({ pt: 'Um escalar real', en: 'A real scalar' }, alpha.element),
     h('div', { className: 'button-row' }, roll, seedText),
   );
   context.readouts.append(heading({ pt: 'O que vale', en: 'What holds' }), summary, products);

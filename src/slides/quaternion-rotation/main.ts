@@ -19,7 +19,7 @@ import { greatCircleRotation, rotationAngleBetween } from '../../math/sphere';
 import { mountDemo } from '../../ui/demo/runtime';
 import { h } from '../../ui/shell/dom';
 import { formatAngle, formatNumber } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { progressPlayerFor, progressSliderFor } from '../../ui/widgets/progress-player';
 import { formatQuaternion, formatVector } from '../../ui/format/quaternion-text';
 import { directionAt, spherePickerFor, spherePointFor } from '../../ui/pointer/sphere-picker';
@@ -248,10 +248,8 @@ mountDemo(STATE, (demo) => {
   context.controls.append(
     ...points.map((p) => p.element),
     h('div', { className: 'button-row' }, swap, sameAxis, halfTurns),
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Passo a passo', en: 'Step by step' }),
+    fieldset(
+      { pt: 'Passo a passo', en: 'Step by step' },
       progress.element,
       h('div', { className: 'button-row' }, play.element, ghost.element),
     ),

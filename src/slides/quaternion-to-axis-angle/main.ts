@@ -22,7 +22,7 @@ import {
   formatTuple,
   radiansToUnits,
 } from '../../ui/format/format';
-import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { getUnits } from '../../ui/shell/preferences';
 import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
@@ -274,10 +274,8 @@ mountDemo(STATE, (demo) => {
   }
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'A rotação', en: 'The rotation' }),
+    fieldset(
+      { pt: 'A rotação', en: 'The rotation' },
       angleSlider.element,
       thetaNote,
       decade.element,

@@ -17,7 +17,7 @@ import { normalizeQuat, quatLength, rotateVec3Sandwich } from '../../math/quat';
 import { randomUnitQuat, seededRandom } from '../../math/random';
 import { h } from '../../ui/shell/dom';
 import { formatNumber, formatSmall } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { boolean, defineState, number } from '../../ui/demo/url-state';
@@ -300,13 +300,11 @@ mountDemo(STATE, (demo) => {
   }
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({
+    fieldset(
+      {
         pt: 'O quatérnio q = q0 + q1 i + q2 j + q3 k',
         en: 'The quaternion q = q0 + q1 i + q2 j + q3 k',
-      }),
+      },
       fields.element,
       h('div', { className: 'button-row' }, normalize, negate, random),
     ),

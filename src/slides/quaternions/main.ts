@@ -15,7 +15,7 @@ import {
 import { hamilton, quatFromAxisAngle } from '../../math/quat';
 import { h } from '../../ui/shell/dom';
 import { formatAngle } from '../../ui/format/format';
-import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { createModelStage } from '../../ui/scene/model-stage';
 import { formatQuaternion } from '../../ui/format/quaternion-text';
 import { t, type Bilingual } from '../../ui/shell/strings';
@@ -312,13 +312,11 @@ mountDemo(STATE, (demo) => {
       table,
       explain,
     ),
-    h(
-      'fieldset',
-      {},
-      legend({
+    fieldset(
+      {
         pt: 'Como rotações: cada unidade é uma meia-volta',
         en: 'As rotations: each unit is a half turn',
-      }),
+      },
       ...sliders.map((s) => s.element),
       noTurn,
     ),

@@ -30,7 +30,7 @@ import {
   formatQuaternionPair,
   formatTuple,
 } from '../../ui/format/format';
-import { heading, legend, paragraph } from '../../ui/shell/localized';
+import { fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, boolean, defineState, direction, number, vector3 } from '../../ui/demo/url-state';
@@ -316,10 +316,8 @@ mountDemo(STATE, (demo) => {
         );
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'A rotação r', en: 'The rotation r' }),
+    fieldset(
+      { pt: 'A rotação r', en: 'The rotation r' },
       paragraph(
         { pt: 'Eixo (normalizado ao confirmar)', en: 'Axis (normalized when committed)' },
         'field-caption',
@@ -327,11 +325,9 @@ mountDemo(STATE, (demo) => {
       axisFields.element,
       angleSlider.element,
     ),
-    h('fieldset', {}, legend({ pt: 'O ponto v', en: 'The point v' }), pointFields.element),
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Girar aos poucos', en: 'Turn it gradually' }),
+    fieldset({ pt: 'O ponto v', en: 'The point v' }, pointFields.element),
+    fieldset(
+      { pt: 'Girar aos poucos', en: 'Turn it gradually' },
       progress.element,
       h('div', { className: 'button-row' }, play.element, wrongOrder.element),
     ),

@@ -17,7 +17,7 @@ import {
 } from '../../math/sequence';
 import { type AxisIndex } from '../../math/euler';
 import { h } from '../../ui/shell/dom';
-import { heading, legend } from '../../ui/shell/localized';
+import { fieldset, heading } from '../../ui/shell/localized';
 import { createTurnStage } from '../../ui/scene/turn-stage';
 import {
   currentTurn,
@@ -213,17 +213,13 @@ mountDemo(STATE, (demo) => {
   const model = modelChoice(demo, view);
 
   context.controls.append(
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Os três giros, na ordem', en: 'The three turns, in order' }),
+    fieldset(
+      { pt: 'Os três giros, na ordem', en: 'The three turns, in order' },
       editor.element,
       presets,
     ),
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Leitura e animação', en: 'Reading and animation' }),
+    fieldset(
+      { pt: 'Leitura e animação', en: 'Reading and animation' },
       frames.element,
       player.element,
       status,

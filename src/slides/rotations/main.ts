@@ -13,7 +13,7 @@ import { MeshRenderer } from '../../gl/renderer';
 import { withResources } from '../../gl/resources';
 import { h } from '../../ui/shell/dom';
 import { formatNumber } from '../../ui/format/format';
-import { heading, legend } from '../../ui/shell/localized';
+import { fieldset, heading } from '../../ui/shell/localized';
 import { axisLabels, clearStage, createStage } from '../../ui/scene/stage';
 import { t } from '../../ui/shell/strings';
 import { angle, boolean, defineState } from '../../ui/demo/url-state';
@@ -126,8 +126,8 @@ mountDemo(STATE, (demo) => {
   );
 
   context.controls.append(
-    h('fieldset', {}, legend({ pt: 'Juntas', en: 'Joints' }), ...joints.map((s) => s.element)),
-    h('fieldset', {}, legend({ pt: 'Câmera', en: 'Camera' }), ...camera.map((s) => s.element)),
+    fieldset({ pt: 'Juntas', en: 'Joints' }, ...joints.map((s) => s.element)),
+    fieldset({ pt: 'Câmera', en: 'Camera' }, ...camera.map((s) => s.element)),
     h('div', { className: 'button-row' }, play.element, frames.element),
   );
   const readout = demo.own(new QuaternionReadout());

@@ -26,7 +26,7 @@ import { greatCircleRotation } from '../../math/sphere';
 import { mountDemo } from '../../ui/demo/runtime';
 import { h, readoutLine } from '../../ui/shell/dom';
 import { formatAngle, formatNumber } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, paragraph } from '../../ui/shell/localized';
 import { formatVector } from '../../ui/format/quaternion-text';
 import { directionAt, spherePickerFor, spherePointFor } from '../../ui/pointer/sphere-picker';
 import {
@@ -269,10 +269,8 @@ mountDemo(STATE, (demo) => {
     pointP.element,
     pointPPrime.element,
     h('div', { className: 'button-row' }, swap, opposite, same),
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'O giro', en: 'The turn' }),
+    fieldset(
+      { pt: 'O giro', en: 'The turn' },
       progress.element,
       h('div', { className: 'button-row' }, play.element),
     ),

@@ -31,7 +31,7 @@ import { greatCircleRotation, pointFromLongitudeLatitude } from '../../math/sphe
 import { mountDemo, type Animation } from '../../ui/demo/runtime';
 import { h, readoutLine } from '../../ui/shell/dom';
 import { formatAngle } from '../../ui/format/format';
-import { actionButton, heading, legend, paragraph } from '../../ui/shell/localized';
+import { actionButton, fieldset, heading, legend, paragraph } from '../../ui/shell/localized';
 import { formatVector } from '../../ui/format/quaternion-text';
 import {
   AXIS_ARROW,
@@ -493,10 +493,8 @@ mountDemo(STATE, (demo) => {
     ),
     stepSlider.element,
     turnSlider.element,
-    h(
-      'fieldset',
-      {},
-      legend({ pt: 'Passeios prontos', en: 'Ready-made walks' }),
+    fieldset(
+      { pt: 'Passeios prontos', en: 'Ready-made walks' },
       h('div', { className: 'button-row' }, around, triangle),
     ),
     h('div', { className: 'button-row' }, startHere, reset),

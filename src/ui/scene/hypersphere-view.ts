@@ -37,7 +37,7 @@ import {
 import type { DemoScope } from '../demo/runtime';
 import type { Schema } from '../demo/url-state';
 import { h } from '../shell/dom';
-import { legend } from '../shell/localized';
+import { fieldset } from '../shell/localized';
 import { formatNumber, formatScientific, formatTuple } from '../format/format';
 import { onPreferencesChange } from '../shell/preferences';
 import { AXIS_ARROW, drawTranslucent, GlassSphere, Marker } from './sphere-scene';
@@ -466,10 +466,8 @@ export class GreatSphereToggles {
         set(GREAT_SPHERES.filter((other) => (other === name ? pressed : get().includes(other)))),
       ),
     }));
-    this.element = h(
-      'fieldset',
-      {},
-      legend({ pt: 'Grandes esferas de referência', en: 'Reference great spheres' }),
+    this.element = fieldset(
+      { pt: 'Grandes esferas de referência', en: 'Reference great spheres' },
       h(
         'div',
         { className: 'button-row s3-sphere-toggles' },

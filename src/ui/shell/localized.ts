@@ -31,6 +31,9 @@ function localized<K extends keyof HTMLElementTagNameMap>(
 }
 
 export const legend = (text: Bilingual) => localized('legend', text);
+/** A group of controls under its caption. */
+export const fieldset = (caption: Bilingual, ...children: Node[]) =>
+  h('fieldset', {}, legend(caption), ...children);
 export const heading = (text: Bilingual) => localized('h2', text, 'readout-heading');
 export const paragraph = (text: Bilingual, className?: string) => localized('p', text, className);
 

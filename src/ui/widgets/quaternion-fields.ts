@@ -6,8 +6,7 @@
 import type { ReadonlyQuat } from 'gl-matrix';
 import type { DemoScope } from '../demo/runtime';
 import type { QuatTuple, Schema, Values } from '../demo/url-state';
-import { h } from '../shell/dom';
-import { legend, paragraph } from '../shell/localized';
+import { fieldset, paragraph } from '../shell/localized';
 import { onPreferencesChange } from '../shell/preferences';
 import type { Bilingual } from '../shell/strings';
 import { NumberFields } from './number-fields';
@@ -105,10 +104,8 @@ export function quaternionFieldset<S extends Schema>(
     fields.set(demo.values[key] as QuatTuple);
     return demo.bind(key, fields);
   });
-  return h(
-    'fieldset',
-    {},
-    legend(options.legend),
+  return fieldset(
+    options.legend,
     ...editors.map((e) => e.element),
     paragraph(options.caption, 'readout-caption'),
     ...after,
