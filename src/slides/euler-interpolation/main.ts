@@ -42,6 +42,7 @@ import {
   orientationPairFields,
   orientationPairFor,
   type YawPitchRoll,
+  yprDegrees,
 } from '../../ui/widgets/orientation-sliders';
 import {
   closestToLock,
@@ -112,32 +113,32 @@ interface Preset {
 const PRESETS: readonly Preset[] = [
   {
     label: { pt: 'Exemplo inicial', en: 'Starting example' },
-    a: [degToRad(-25), degToRad(35), degToRad(0)],
-    b: [degToRad(-95), degToRad(-10), degToRad(-125)],
+    a: yprDegrees(-25, 35, 0),
+    b: yprDegrees(-95, -10, -125),
   },
   {
     // The nose climbs to 70° (a negative pitch lifts it: +Y turns +X toward −Z). B is A pitched
     // about 40° further, over the top, which ZYX reads as half a turn of yaw and of roll.
     label: { pt: 'Perto do travamento', en: 'Near gimbal lock' },
-    a: [degToRad(20), degToRad(-70), degToRad(0)],
-    b: [degToRad(-150), degToRad(-70), degToRad(-170)],
+    a: yprDegrees(20, -70, 0),
+    b: yprDegrees(-150, -70, -170),
     // From above: the paths run around the top of the sphere.
     camera: { azimuth: degToRad(-58), elevation: degToRad(62) },
   },
   {
     label: { pt: 'Cruzando ±180°', en: 'Across ±180°' },
-    a: [degToRad(160), degToRad(10), degToRad(0)],
-    b: [degToRad(-150), degToRad(30), degToRad(20)],
+    a: yprDegrees(160, 10, 0),
+    b: yprDegrees(-150, 30, 20),
   },
   {
     label: { pt: 'Só guinada', en: 'Yaw only' },
-    a: [degToRad(0), degToRad(0), degToRad(0)],
-    b: [degToRad(120), degToRad(0), degToRad(0)],
+    a: yprDegrees(0, 0, 0),
+    b: yprDegrees(120, 0, 0),
   },
   {
     label: { pt: 'Meia volta de rolagem', en: 'Half a roll' },
-    a: [degToRad(0), degToRad(0), degToRad(0)],
-    b: [degToRad(0), degToRad(0), degToRad(170)],
+    a: yprDegrees(0, 0, 0),
+    b: yprDegrees(0, 0, 170),
   },
 ];
 const START = PRESETS[0] as Preset;

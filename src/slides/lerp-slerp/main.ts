@@ -9,7 +9,6 @@
  * `data-norm` (|q| at t), `data-speed` (|ω| at t, rad per unit of t), and `data-speed-min`,
  * `data-speed-max`, `data-norm-min` over the plotted samples of t in [0, 1].
  */
-import { degToRad } from '../../math/angle';
 import 'katex/dist/katex.min.css';
 import type { quat, ReadonlyQuat } from 'gl-matrix';
 import { angularVelocity, lerp4, nlerp, slerp, type QuatSampler } from '../../math/interpolate';
@@ -26,8 +25,9 @@ import { defineState, number } from '../../ui/demo/url-state';
 import { mountDemo } from '../../ui/demo/runtime';
 import {
   orientationPairFields,
-  OrientationPair,
+  orientationPairFor,
   type YawPitchRoll,
+  yprDegrees,
 } from '../../ui/widgets/orientation-sliders';
 import { parameterPlayerFor } from '../../ui/widgets/parameter-player';
 import { plotFor, type PlotOptions } from '../../ui/widgets/plot';
@@ -40,23 +40,23 @@ interface Preset {
 const PRESETS: readonly Preset[] = [
   {
     label: { pt: 'Quase meia volta (170°)', en: 'Almost half a turn (170°)' },
-    a: [degToRad(0), degToRad(0), degToRad(0)],
-    b: [degToRad(170), degToRad(0), degToRad(0)],
+    a: yprDegrees(0, 0, 0),
+    b: yprDegrees(170, 0, 0),
   },
   {
     label: { pt: 'Um quarto de volta', en: 'A quarter turn' },
-    a: [degToRad(0), degToRad(0), degToRad(0)],
-    b: [degToRad(90), degToRad(0), degToRad(0)],
+    a: yprDegrees(0, 0, 0),
+    b: yprDegrees(90, 0, 0),
   },
   {
     label: { pt: 'Inclinado', en: 'Tilted' },
-    a: [degToRad(-40), degToRad(20), degToRad(10)],
-    b: [degToRad(110), degToRad(-30), degToRad(70)],
+    a: yprDegrees(-40, 20, 10),
+    b: yprDegrees(110, -30, 70),
   },
   {
     label: { pt: 'Perto', en: 'Close' },
-    a: [degToRad(0), degToRad(0), degToRad(0)],
-    b: [degToRad(25), degToRad(10), degToRad(15)],
+    a: yprDegrees(0, 0, 0),
+    b: yprDegrees(25, 10, 15),
   },
 ];
 const START = PRESETS[0] as Preset;
@@ -146,19 +146,10 @@ mountDemo(STATE, (demo) => {
     ),
   );
 
-  // The pair writes the six angles into `keys` as its sliders move; they are set from there.
-  const { ayaw, apitch, aroll, byaw, bpitch, broll } = values;
-  const keys = { ayaw, apitch, aroll, byaw, bpitch, broll };
-  const pair = demo.own(
-    new OrientationPair(
-      {
-        a: { pt: 'Chave A (guinada, arfagem, rolagem)', en: 'Key A (yaw, pitch, roll)' },
-        b: { pt: 'Chave B (guinada, arfagem, rolagem)', en: 'Key B (yaw, pitch, roll)' },
-      },
-      keys,
-      () => demo.set({ ...keys }),
-    ),
-  );
+  const pair = orientationPairFor(demo, {
+    a: { pt: 'Chave A (guinada, arfagem, rolagem)', en: 'Key A (yaw, pitch, roll)' },
+    b: { pt: 'Chave B (guinada, arfagem, rolagem)', en: 'Key B (yaw, pitch, roll)' },
+  });
   const presetButtons = PRESETS.map((preset) =>
     actionButton(preset.label, () => pair.set(preset.a, preset.b)),
   );

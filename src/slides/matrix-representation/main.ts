@@ -31,6 +31,7 @@ import {
   orientationPairFields,
   orientationPairFor,
   type YawPitchRoll,
+  yprDegrees,
 } from '../../ui/widgets/orientation-sliders';
 import { parameterPlayerFor } from '../../ui/widgets/parameter-player';
 import { plotFor } from '../../ui/widgets/plot';
@@ -53,18 +54,18 @@ interface Pair {
 const PAIRS: readonly Pair[] = [
   {
     label: { pt: 'Quase meia volta', en: 'Almost half a turn' },
-    a: [degToRad(-60), degToRad(10), degToRad(0)],
-    b: [degToRad(90), degToRad(-20), degToRad(50)],
+    a: yprDegrees(-60, 10, 0),
+    b: yprDegrees(90, -20, 50),
   },
   {
     label: { pt: 'Um quarto de volta', en: 'A quarter turn' },
-    a: [degToRad(0), degToRad(0), degToRad(0)],
-    b: [degToRad(90), degToRad(0), degToRad(0)],
+    a: yprDegrees(0, 0, 0),
+    b: yprDegrees(90, 0, 0),
   },
   {
     label: { pt: 'Perto', en: 'Close' },
-    a: [degToRad(0), degToRad(0), degToRad(0)],
-    b: [degToRad(20), degToRad(10), degToRad(15)],
+    a: yprDegrees(0, 0, 0),
+    b: yprDegrees(20, 10, 15),
   },
 ];
 const START = PAIRS[0] as Pair;

@@ -6,6 +6,7 @@
  */
 import type { quat } from 'gl-matrix';
 import { quatFromEuler } from '../../math/euler';
+import { degToRad } from '../../math/angle';
 import { h } from '../shell/dom';
 import { legend } from '../shell/localized';
 import type { Bilingual } from '../shell/strings';
@@ -15,6 +16,13 @@ import { AngleSlider } from './angle-slider';
 
 /** Yaw, pitch, roll in radians. */
 export type YawPitchRoll = readonly [number, number, number];
+
+/** Yaw, pitch and roll given in degrees. */
+export const yprDegrees = (yaw: number, pitch: number, roll: number): YawPitchRoll => [
+  degToRad(yaw),
+  degToRad(pitch),
+  degToRad(roll),
+];
 
 export class OrientationSliders {
   readonly element: HTMLFieldSetElement;
