@@ -192,6 +192,11 @@ test.describe('matrix-representation', () => {
   test('a long run is computed in slices, without freezing the page', async ({ page }) => {
     await openSlide(page, 'matrix-representation');
     await expect(page.locator('.drift-progress')).toHaveText(/^Pronto/);
+    // Playwright scrolls a control into view before choosing in it, and a browser's first scroll
+    // down this long page paints it in one long task of its own, which is not the drift's: scroll
+    // first, and let the page draw.
+    await page.getByLabel('N, quantas vezes S é aplicada').scrollIntoViewIfNeeded();
+    await afterRender(page);
     // Every progress text, when the run started and ended, and the longest task meanwhile.
     await page.evaluate(() => {
       const w = window as unknown as { seen: string[]; longest: number; span: number[] };
