@@ -41,6 +41,7 @@ import { parameterPlayerFor } from '../../ui/widgets/parameter-player';
 import {
   orientationPairFields,
   orientationPairFor,
+  type PairPreset,
   type YawPitchRoll,
   yprDegrees,
 } from '../../ui/widgets/orientation-sliders';
@@ -102,10 +103,7 @@ const TRACE_POINTS = 65;
 const NEAR_LOCK = 0.35;
 const LENGTH_STEPS = 1024;
 
-interface Preset {
-  readonly label: Bilingual;
-  readonly a: YawPitchRoll;
-  readonly b: YawPitchRoll;
+interface Preset extends PairPreset {
   /** Where the camera looks from, if the preset is best seen from elsewhere (radians). */
   readonly camera?: { readonly azimuth: number; readonly elevation: number };
 }

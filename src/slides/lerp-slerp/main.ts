@@ -26,18 +26,13 @@ import { mountDemo } from '../../ui/demo/runtime';
 import {
   orientationPairFields,
   orientationPairFor,
-  type YawPitchRoll,
+  type PairPreset,
   yprDegrees,
 } from '../../ui/widgets/orientation-sliders';
 import { parameterPlayerFor } from '../../ui/widgets/parameter-player';
 import { plotFor, type PlotOptions } from '../../ui/widgets/plot';
 
-interface Preset {
-  readonly label: Bilingual;
-  readonly a: YawPitchRoll;
-  readonly b: YawPitchRoll;
-}
-const PRESETS: readonly Preset[] = [
+const PRESETS: readonly PairPreset[] = [
   {
     label: { pt: 'Quase meia volta (170°)', en: 'Almost half a turn (170°)' },
     a: yprDegrees(0, 0, 0),
@@ -59,7 +54,7 @@ const PRESETS: readonly Preset[] = [
     b: yprDegrees(25, 10, 15),
   },
 ];
-const START = PRESETS[0] as Preset;
+const START = PRESETS[0] as PairPreset;
 
 const STATE = defineState({
   ...orientationPairFields(START.a, START.b),

@@ -30,7 +30,7 @@ import { Choice } from '../../ui/widgets/controls';
 import {
   orientationPairFields,
   orientationPairFor,
-  type YawPitchRoll,
+  type PairPreset,
   yprDegrees,
 } from '../../ui/widgets/orientation-sliders';
 import { parameterPlayerFor } from '../../ui/widgets/parameter-player';
@@ -46,12 +46,7 @@ const EVERY = ['1', '10', '100', '1000', '10000'] as const;
 const METRICS = ['orthogonality', 'determinant', 'angle'] as const;
 type Metric = (typeof METRICS)[number];
 
-interface Pair {
-  readonly label: Bilingual;
-  readonly a: YawPitchRoll;
-  readonly b: YawPitchRoll;
-}
-const PAIRS: readonly Pair[] = [
+const PAIRS: readonly PairPreset[] = [
   {
     label: { pt: 'Quase meia volta', en: 'Almost half a turn' },
     a: yprDegrees(-60, 10, 0),
@@ -68,7 +63,7 @@ const PAIRS: readonly Pair[] = [
     b: yprDegrees(20, 10, 15),
   },
 ];
-const START = PAIRS[0] as Pair;
+const START = PAIRS[0] as PairPreset;
 
 const STATE = defineState({
   ...orientationPairFields(START.a, START.b),

@@ -17,6 +17,13 @@ import { AngleSlider } from './angle-slider';
 /** Yaw, pitch, roll in radians. */
 export type YawPitchRoll = readonly [number, number, number];
 
+/** A named pair of orientations, for a preset button. */
+export interface PairPreset {
+  readonly label: Bilingual;
+  readonly a: YawPitchRoll;
+  readonly b: YawPitchRoll;
+}
+
 /** Yaw, pitch and roll given in degrees. */
 export const yprDegrees = (yaw: number, pitch: number, roll: number): YawPitchRoll => [
   degToRad(yaw),
