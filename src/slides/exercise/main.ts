@@ -26,7 +26,7 @@ import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number, type Field } from '../../ui/demo/url-state';
 import { mountDemo, type DemoScope, type DemoView } from '../../ui/demo/runtime';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
-import { Choice } from '../../ui/widgets/controls';
+import { choiceFor } from '../../ui/widgets/controls';
 import { numberSliderFor } from '../../ui/widgets/number-slider';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 import type { GradeCase, Grade } from './diagnosis';
@@ -245,19 +245,10 @@ function setupExercise(demo: DemoScope<typeof STATE.schema>): DemoView {
     label: { pt: 'Comprimento |q|', en: 'Length |q|' },
     digits: 2,
   });
-  const models = demo.control(
-    'model',
-    (value, input) =>
-      new Choice(
-        { pt: 'Modelo', en: 'Model' },
-        [
-          { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
-          { value: 'cube', label: { pt: 'Cubo com letras', en: 'Lettered cube' } },
-        ],
-        value,
-        input,
-      ),
-  );
+  const models = choiceFor(demo, 'model', { pt: 'Modelo', en: 'Model' }, [
+    { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
+    { value: 'cube', label: { pt: 'Cubo com letras', en: 'Lettered cube' } },
+  ]);
   context.controls.append(
     fieldset(
       { pt: 'O quatérnio u_rotation', en: 'The quaternion u_rotation' },

@@ -26,7 +26,7 @@ import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, number } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
-import { Choice } from '../../ui/widgets/controls';
+import { choiceFor } from '../../ui/widgets/controls';
 import {
   orientationPairFields,
   orientationPairFor,
@@ -287,28 +287,20 @@ mountDemo(STATE, (demo) => {
     pt: count(text, 'pt'),
     en: count(text, 'en'),
   });
-  const stepsChoice = demo.control(
+  const stepsChoice = choiceFor(
+    demo,
     'steps',
-    (value, input) =>
-      new Choice(
-        { pt: 'N, quantas vezes S é aplicada', en: 'N, how many times S is applied' },
-        STEPS.map((v) => ({ value: v, label: countLabel(v) })),
-        value,
-        input,
-      ),
+    { pt: 'N, quantas vezes S é aplicada', en: 'N, how many times S is applied' },
+    STEPS.map((v) => ({ value: v, label: countLabel(v) })),
   );
-  const everyChoice = demo.control(
+  const everyChoice = choiceFor(
+    demo,
     'every',
-    (value, input) =>
-      new Choice(
-        {
-          pt: 'k: a cópia corrigida é reortonormalizada a cada k passos',
-          en: 'k: the repaired copy is re-orthonormalized every k steps',
-        },
-        EVERY.map((v) => ({ value: v, label: countLabel(v) })),
-        value,
-        input,
-      ),
+    {
+      pt: 'k: a cópia corrigida é reortonormalizada a cada k passos',
+      en: 'k: the repaired copy is re-orthonormalized every k steps',
+    },
+    EVERY.map((v) => ({ value: v, label: countLabel(v) })),
   );
   const METRIC_LABELS: Record<Metric, Bilingual> = {
     orthogonality: { pt: '‖R Rᵀ − I‖', en: '‖R Rᵀ − I‖' },
@@ -318,15 +310,11 @@ mountDemo(STATE, (demo) => {
       en: 'angle to the exact rotation (rad)',
     },
   };
-  const metricChoice = demo.control(
+  const metricChoice = choiceFor(
+    demo,
     'metric',
-    (value, input) =>
-      new Choice<Metric>(
-        { pt: 'Erro medido', en: 'Error measured' },
-        METRICS.map((v) => ({ value: v, label: METRIC_LABELS[v] })),
-        value,
-        input,
-      ),
+    { pt: 'Erro medido', en: 'Error measured' },
+    METRICS.map((v) => ({ value: v, label: METRIC_LABELS[v] })),
   );
   // Not a live region: it changes at every slice. The end of a run is announced once, below.
   const progress = h('p', { className: 'readout-line drift-progress' });

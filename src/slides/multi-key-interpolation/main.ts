@@ -44,7 +44,7 @@ import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, choice, defineState, integer, number } from '../../ui/demo/url-state';
 import { mountDemo } from '../../ui/demo/runtime';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
-import { Choice } from '../../ui/widgets/controls';
+import { choiceFor } from '../../ui/widgets/controls';
 import { parameterPlayerFor } from '../../ui/widgets/parameter-player';
 import { plotFor } from '../../ui/widgets/plot';
 import { numberRefusal } from '../../ui/widgets/typed-input';
@@ -325,15 +325,11 @@ mountDemo(STATE, (demo) => {
     },
     durationMs: () => 1000 * (last() - first()),
   });
-  const kindChoice = demo.control(
+  const kindChoice = choiceFor(
+    demo,
     'kind',
-    (value, input) =>
-      new Choice<SplineKind>(
-        { pt: 'O avião segue', en: 'The airplane follows' },
-        KINDS.map((kind) => ({ value: kind, label: KIND_NAMES[kind] })),
-        value,
-        input,
-      ),
+    { pt: 'O avião segue', en: 'The airplane follows' },
+    KINDS.map((kind) => ({ value: kind, label: KIND_NAMES[kind] })),
   );
 
   interface KeyRow {

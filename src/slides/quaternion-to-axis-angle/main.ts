@@ -29,7 +29,7 @@ import { t, type Bilingual } from '../../ui/shell/strings';
 import { choice, defineState, direction, number } from '../../ui/demo/url-state';
 import { mountDemo } from '../../ui/demo/runtime';
 import { AngleSlider } from '../../ui/widgets/angle-slider';
-import { Choice } from '../../ui/widgets/controls';
+import { choiceFor } from '../../ui/widgets/controls';
 import { createPlot, type Plot } from '../../ui/widgets/plot';
 import { ProgressSlider } from '../../ui/widgets/progress-slider';
 import {
@@ -37,7 +37,6 @@ import {
   axisAngleByAtan2,
   quatFromAxisAngleIn,
   relativeError,
-  type Precision,
   type Recovered,
 } from './recover';
 
@@ -142,27 +141,23 @@ mountDemo(STATE, (demo) => {
       onInput: (v) => demo.set({ theta: Math.min(LARGEST, 10 ** (v + LOG_MIN)) }),
     }),
   );
-  const precision = demo.control(
+  const precision = choiceFor(
+    demo,
     'precision',
-    (value, input) =>
-      new Choice<Precision>(
-        { pt: 'Precisão da aritmética', en: 'Arithmetic precision' },
-        [
-          {
-            value: 'float64',
-            label: { pt: 'dupla (float64, JavaScript)', en: 'double (float64, JavaScript)' },
-          },
-          {
-            value: 'float32',
-            label: {
-              pt: 'simples (float32, como na GPU)',
-              en: 'single (float32, as on the GPU)',
-            },
-          },
-        ],
-        value,
-        input,
-      ),
+    { pt: 'Precisão da aritmética', en: 'Arithmetic precision' },
+    [
+      {
+        value: 'float64',
+        label: { pt: 'dupla (float64, JavaScript)', en: 'double (float64, JavaScript)' },
+      },
+      {
+        value: 'float32',
+        label: {
+          pt: 'simples (float32, como na GPU)',
+          en: 'single (float32, as on the GPU)',
+        },
+      },
+    ],
   );
   const presets = h(
     'div',

@@ -40,7 +40,7 @@ import {
 import { axisLabels, clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t } from '../../ui/shell/strings';
 import { angle, choice, defineState, number } from '../../ui/demo/url-state';
-import { Choice } from '../../ui/widgets/controls';
+import { choiceFor } from '../../ui/widgets/controls';
 import { progressPlayerFor, progressSliderFor } from '../../ui/widgets/progress-player';
 import { QuaternionReadout } from '../../ui/widgets/readouts';
 
@@ -243,19 +243,10 @@ mountDemo(STATE, (demo) => {
         { percent: String(Math.round(value * 100)), angle: formatAngle(value * theta) },
       ),
   });
-  const modelChoice = demo.control(
-    'model',
-    (value, input) =>
-      new Choice(
-        { pt: 'Modelo', en: 'Model' },
-        [
-          { value: 'cube', label: { pt: 'Cubo', en: 'Cube' } },
-          { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
-        ],
-        value,
-        input,
-      ),
-  );
+  const modelChoice = choiceFor(demo, 'model', { pt: 'Modelo', en: 'Model' }, [
+    { value: 'cube', label: { pt: 'Cubo', en: 'Cube' } },
+    { value: 'airplane', label: { pt: 'Avião', en: 'Airplane' } },
+  ]);
 
   // ——— Readouts ———
   const points = h('div', { className: 'readout-lines' });

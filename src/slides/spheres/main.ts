@@ -46,7 +46,7 @@ import { clearStage, createStage, type StageLabel } from '../../ui/scene/stage';
 import { t, type Bilingual } from '../../ui/shell/strings';
 import { angle, boolean, choice, defineState, quaternion } from '../../ui/demo/url-state';
 import { angleSliderFor } from '../../ui/widgets/angle-slider';
-import { Choice, prefersReducedMotion, toggleFor } from '../../ui/widgets/controls';
+import { choiceFor, prefersReducedMotion, toggleFor } from '../../ui/widgets/controls';
 import { MatrixReadout, QuaternionReadout } from '../../ui/widgets/readouts';
 import {
   applyMove,
@@ -448,25 +448,16 @@ mountDemo(STATE, (demo) => {
   const reset = actionButton({ pt: 'Recomeçar do início', en: 'Reset' }, () =>
     restart(DEFAULT_POSE),
   );
-  const viewChoice = demo.control(
-    'view',
-    (value, input) =>
-      new Choice(
-        { pt: 'Vista', en: 'View' },
-        [
-          { value: 'sphere', label: { pt: 'Esfera parada', en: 'Sphere held still' } },
-          {
-            value: 'walker',
-            label: {
-              pt: 'Seguir o caminhante (a esfera gira)',
-              en: 'Follow the walker (the sphere turns)',
-            },
-          },
-        ],
-        value,
-        input,
-      ),
-  );
+  const viewChoice = choiceFor(demo, 'view', { pt: 'Vista', en: 'View' }, [
+    { value: 'sphere', label: { pt: 'Esfera parada', en: 'Sphere held still' } },
+    {
+      value: 'walker',
+      label: {
+        pt: 'Seguir o caminhante (a esfera gira)',
+        en: 'Follow the walker (the sphere turns)',
+      },
+    },
+  ]);
   const planeToggle = toggleFor(demo, 'plane', { pt: 'Plano tangente', en: 'Tangent plane' });
 
   // ——— Readouts ———
