@@ -236,25 +236,36 @@ test.describe('mounted and disposed 20 times, a demo leaves nothing behind', () 
       const problems = watchConsole(page);
       await page.addInitScript(countLeaks);
       await openDemo(page, path);
-      const settle = async () => {
-        await page.evaluate(
-          () =>
-            new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-        );
+      const leaks = () => page.evaluate(() => (window as TestWindow).leaks?.());
+      /**
+       * What the page holds once the demo has settled: counted after two frames, and again after
+       * two more until two counts agree (a chunk that lands late, a plot, asks for one more frame
+       * of the live demo; what a disposed demo left behind stays and is counted).
+       */
+      const settled = async () => {
         // The exercise grades its starter on its own after mounting: the grader's GL objects
         // live until the verdict shows.
         if (name === 'exercise')
           await expect(page.locator('.exercise-grade .exercise-verdict')).toBeVisible();
+        let count = await leaks();
+        for (let i = 0; i < 10; i++) {
+          await page.evaluate(
+            () =>
+              new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+          );
+          const again = await leaks();
+          if (JSON.stringify(again) === JSON.stringify(count)) break;
+          count = again;
+        }
+        return count;
       };
       // The first remount counts what one mounted demo holds; twenty more must hold the same.
       await page.evaluate(() => (window as TestWindow).demoTest?.remount());
-      await settle();
-      const once = await page.evaluate(() => (window as TestWindow).leaks?.());
+      const once = await settled();
       await page.evaluate(() => {
         for (let i = 0; i < 20; i++) (window as TestWindow).demoTest?.remount();
       });
-      await settle();
-      const after = await page.evaluate(() => (window as TestWindow).leaks?.());
+      const after = await settled();
       expect(after).toEqual(once);
       await expect(page.locator('.stage-canvas, .no-webgl').first()).toBeVisible();
       expect(problems).toEqual([]);
